@@ -66,10 +66,46 @@ std::vector<std::span<const double>> spans(const std::vector<std::vector<double>
 
 const std::vector<double> kStations = {65.21, 0.0, -52.89, 12.5};
 
-TEST(BatchEngine, SeriesEqualSimulateForEveryRecordModelAndStation) {
+// Every kernel this CPU can run (the AVX-512, AVX2 and SSE2 instantiations of one source) must give
+// the plain simulation's numbers; a kernel the CPU lacks is skipped, never silently replaced.
+class BatchKernels : public ::testing::TestWithParam<BatchKernel> {
+ protected:
+  BatchOptions options(unsigned threads = 2) const {
+    __builtin_cpu_init();
+    const BatchKernel k = GetParam();
+    if ((k == BatchKernel::x86_64_v4 && !__builtin_cpu_supports("x86-64-v4")) ||
+        (k == BatchKernel::x86_64_v3 && !__builtin_cpu_supports("x86-64-v3"))) {
+      return {threads, BatchKernel::automatic};
+    }
+    return {threads, k};
+  }
+  bool runnable() const {
+    __builtin_cpu_init();
+    const BatchKernel k = GetParam();
+    return !((k == BatchKernel::x86_64_v4 && !__builtin_cpu_supports("x86-64-v4")) ||
+             (k == BatchKernel::x86_64_v3 && !__builtin_cpu_supports("x86-64-v3")));
+  }
+};
+INSTANTIATE_TEST_SUITE_P(EveryInstructionSet, BatchKernels,
+                         ::testing::Values(BatchKernel::x86_64_v4, BatchKernel::x86_64_v3,
+                                           BatchKernel::baseline),
+                         [](const auto& info) {
+                           switch (info.param) {
+                             case BatchKernel::x86_64_v4:
+                               return std::string("AVX512");
+                             case BatchKernel::x86_64_v3:
+                               return std::string("AVX2");
+                             default:
+                               return std::string("SSE2");
+                           }
+                         });
+
+TEST_P(BatchKernels, SeriesEqualSimulateForEveryRecordModelAndStation) {
+  if (!runnable()) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
   const auto models = family();
   const auto winds = assorted_winds();
-  const BatchEngine engine(models, kStations, {2});
+  const BatchEngine engine(models, kStations, options());
+  ASSERT_EQ(engine.kernel(), GetParam());
   const BatchSeries series = engine.simulate(spans(winds));
   ASSERT_EQ(series.record_length.size(), winds.size());
   double worst = 0;
@@ -90,16 +126,17 @@ TEST(BatchEngine, SeriesEqualSimulateForEveryRecordModelAndStation) {
   RecordProperty("max_abs_diff_g", std::to_string(worst));
 }
 
-TEST(BatchEngine, StatisticsEqualThoseOfTheSimulatedSeries) {
-  const auto models = family();
-  const auto winds = assorted_winds();
-  const BatchEngine engine(models, kStations, {2});
+// Max, min, their samples and rms of every record, model and station against simulate()'s series.
+void check_statistics(const std::vector<DiscreteModel>& models,
+                      const std::vector<std::vector<double>>& winds,
+                      const std::vector<double>& stations, BatchOptions options) {
+  const BatchEngine engine(models, stations, options);
   const auto stats = engine.statistics(spans(winds));
-  ASSERT_EQ(stats.size(), winds.size() * models.size() * kStations.size());
+  ASSERT_EQ(stats.size(), winds.size() * models.size() * stations.size());
   for (std::size_t r = 0; r < winds.size(); ++r) {
     for (std::size_t m = 0; m < models.size(); ++m) {
-      const auto expected = simulate(models[m], winds[r], kStations);
-      for (std::size_t s = 0; s < kStations.size(); ++s) {
+      const auto expected = simulate(models[m], winds[r], stations);
+      for (std::size_t s = 0; s < stations.size(); ++s) {
         const auto& y = expected[s];
         const LoadStatistics& st = stats[engine.index(r, m, s)];
         const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
@@ -120,15 +157,28 @@ TEST(BatchEngine, StatisticsEqualThoseOfTheSimulatedSeries) {
   }
 }
 
+// Up to 4 stations the statistics are evaluated station by station in the recursion's pass
+// (batch.hpp); 1, 3 and 4 stations cover the fused kernels of each width.
+TEST_P(BatchKernels, StatisticsEqualThoseOfTheSimulatedSeries) {
+  if (!runnable()) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
+  const auto models = family();
+  const auto winds = assorted_winds();
+  for (const std::vector<double>& stations :
+       {kStations, std::vector<double>{65.21, 0.0, -52.89}, std::vector<double>{-52.89}}) {
+    check_statistics(models, winds, stations, options());
+  }
+}
+
 // The candidate test of batch.hpp must never skip a sample that raises some station's extreme,
 // wherever the stations sit in the range: 101 stations spread over -80..+80 ft, compared
 // station by station with the series.
-TEST(BatchEngine, StatisticsAtManyStationsEqualTheSeriesExtremes) {
+TEST_P(BatchKernels, StatisticsAtManyStationsEqualTheSeriesExtremes) {
+  if (!runnable()) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
   const auto models = family();
   const auto winds = assorted_winds();
   std::vector<double> stations;
   for (int i = 0; i <= 100; ++i) stations.push_back(-80.0 + 1.6 * i);
-  const BatchEngine engine(models, stations, {2});
+  const BatchEngine engine(models, stations, options());
   const auto stats = engine.statistics(spans(winds));
   for (std::size_t r = 0; r < winds.size(); ++r) {
     for (std::size_t m = 0; m < models.size(); ++m) {
@@ -139,9 +189,56 @@ TEST(BatchEngine, StatisticsAtManyStationsEqualTheSeriesExtremes) {
         const LoadStatistics& st = stats[engine.index(r, m, s)];
         ASSERT_NEAR(st.max_g, *hi, kTol) << r << " " << m << " d = " << stations[s];
         ASSERT_NEAR(st.min_g, *lo, kTol) << r << " " << m << " d = " << stations[s];
+        double ss = 0;
+        for (double v : y) ss += v * v;
+        ASSERT_NEAR(st.rms_g, std::sqrt(ss / static_cast<double>(y.size())), kTol);
       }
     }
   }
+}
+
+// A series larger than the engine's cache threshold (8 MB) goes to memory with non-temporal
+// stores, which need 16-byte alignment: written here into a buffer offset by one double so the
+// unaligned head and tail are exercised too.
+TEST_P(BatchKernels, LargeSeriesWithStreamingStoresEqualSimulateAtAnyAlignment) {
+  if (!runnable()) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
+  const auto models = family();
+  std::vector<std::vector<double>> winds;
+  const TurbulenceSpec turb = TurbulenceSpec::make(TurbulenceForm::dryden, 6.0, 1750.0);
+  for (int r = 0; r < 19; ++r) winds.push_back(generate_turbulence(turb, 790.0, kDt, 4001, 7 + r));
+  const BatchEngine engine(models, kStations, options());
+  const std::size_t per_record = 4001 * models.size() * kStations.size();
+  ASSERT_GT(winds.size() * per_record * sizeof(double), std::size_t{8} << 20);
+  std::vector<double> buffer(winds.size() * per_record + 1, -1.0);
+  engine.simulate_into(spans(winds), std::span(buffer).subspan(1));
+  EXPECT_EQ(buffer[0], -1.0);  // nothing written before the output
+  for (std::size_t r = 0; r < winds.size(); r += 6) {
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      const auto expected = simulate(models[m], winds[r], kStations);
+      for (std::size_t s = 0; s < kStations.size(); ++s) {
+        const double* got = buffer.data() + 1 + r * per_record + (m * kStations.size() + s) * 4001;
+        for (std::size_t k = 0; k < 4001; ++k) {
+          ASSERT_NEAR(got[k], expected[s][k], kTol) << r << " " << m << " " << s << " " << k;
+        }
+      }
+    }
+  }
+}
+
+TEST(BatchEngine, KernelTheCpuLacksIsAnInputErrorAndAutomaticPicksTheWidest) {
+  __builtin_cpu_init();
+  const BatchEngine automatic(family(), kStations);
+  if (__builtin_cpu_supports("x86-64-v4")) {
+    EXPECT_EQ(automatic.kernel(), BatchKernel::x86_64_v4);
+  } else if (__builtin_cpu_supports("x86-64-v3")) {
+    EXPECT_EQ(automatic.kernel(), BatchKernel::x86_64_v3);
+    EXPECT_THROW(BatchEngine(family(), kStations, {1, BatchKernel::x86_64_v4}), InputError);
+  } else {
+    EXPECT_EQ(automatic.kernel(), BatchKernel::baseline);
+    EXPECT_THROW(BatchEngine(family(), kStations, {1, BatchKernel::x86_64_v3}), InputError);
+  }
+  EXPECT_EQ(BatchEngine(family(), kStations, {1, BatchKernel::baseline}).kernel(),
+            BatchKernel::baseline);
 }
 
 TEST(BatchEngine, OneStationAndOneThreadGiveTheSameNumbers) {

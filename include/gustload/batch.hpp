@@ -12,20 +12,27 @@
 //
 //   dn(k, d) = y_cg[k] + d y_per_ft[k]                                   [g], d [ft] positive fwd
 //
-// Speed (docs/performance.md): the recursion is vectorized ACROSS records -- 8 independent records
-// run in lockstep with their states in SIMD lanes (GCC vector extensions, lowered to SSE2, AVX2 or
-// AVX-512 by function multiversioning, target_clones, so one binary serves every x86-64) -- in
-// blocks of 128 samples that stay in L1, and the lane groups are shared among std::threads.
+// Speed (docs/performance.md): the recursion is vectorized ACROSS records -- W independent
+// records run in lockstep with their states in SIMD lanes (GCC vector extensions; W = 8 with
+// AVX-512, 4 with AVX2+FMA, 2 with SSE2, one kernel source compiled for each and picked at run
+// time, so one binary serves every x86-64) -- in blocks of 128 samples that stay in L1, and the
+// lane groups are shared among std::threads. Inputs and outputs are transposed between records and
+// lanes W x W tiles at a time; large series go to memory with non-temporal stores.
 //
-// Statistics mode (what loads studies keep: peak and rms per record, model and station) never
-// materializes the series, and its cost barely grows with the number of stations:
-//   * sum of squares: sum_k dn^2 = S_cc + 2 e S_cp + e^2 S_pp is a quadratic in the station, so
-//     three sums per model serve every station (centred on the middle of the station range,
-//     e = d - d_mid, against cancellation; summed per block of 128 samples);
-//   * extremes: dn(k, d) is linear in d, so a sample that does not exceed a previously seen
-//     sample's line at both ends of the station range cannot raise any station's maximum (the same
-//     for minima); only such rare "candidate" samples are evaluated at every station. The result
-//     is the exact max/min over the samples (up to rounding of the test, a few ulps).
+// Statistics mode (what loads studies keep: peak, its sample, and rms per record, model and
+// station) never materializes the series:
+//   * up to 4 stations, the loads are evaluated in the same pass as the recursion: per station a
+//     running sum of dn^2 and the extremes of each 16-sample sub-block; only sub-blocks that raise
+//     a record's extreme are rescanned (scalar) for the sample index;
+//   * beyond 4 stations the cost barely grows with their number. Sum of squares:
+//     sum_k dn^2 = S_cc + 2 e S_cp + e^2 S_pp is a quadratic in the station, so three sums per
+//     model serve every station (centred on the middle of the station range, e = d - d_mid, against
+//     cancellation). Extremes: dn(k, d) is linear in d, so a sample that does not exceed a
+//     previously seen sample's line at both ends of a piece of the station range cannot raise the
+//     maximum of any station in it (the same for minima); only such rare "candidate" samples are
+//     evaluated at the piece's stations.
+// Both give the exact max/min over the samples; sums are added per block with Neumaier
+// compensation.
 #pragma once
 
 #include <cstddef>
@@ -37,8 +44,19 @@
 
 namespace gustload {
 
+/// Instruction set of the batch kernel. automatic picks the widest this CPU runs; the others
+/// force one (InputError if the CPU lacks it): for tests of every kernel and for benchmarks.
+enum class BatchKernel {
+  automatic,
+  x86_64_v4,  ///< AVX-512: 8 records per vector
+  x86_64_v3,  ///< AVX2 + FMA: 4 records per vector
+  baseline,   ///< SSE2 (every x86-64): 2 records per vector
+};
+const char* to_string(BatchKernel kernel);
+
 struct BatchOptions {
   unsigned threads = 0;  ///< worker threads; 0: std::thread::hardware_concurrency()
+  BatchKernel kernel = BatchKernel::automatic;
 };
 
 /// Per record, model and station: extremes and rms of dn [g] over the record's samples.
@@ -74,12 +92,13 @@ class BatchEngine {
               BatchOptions options = {});
 
   static constexpr int kMaxOrder = 8;
-  static constexpr int kLanes = 8;  ///< records run in lockstep
+  static constexpr int kLanes = 8;  ///< records run in lockstep by the widest kernel
 
   const std::vector<DiscreteModel>& models() const { return models_; }
   const std::vector<double>& stations_ft() const { return stations_ft_; }
   double dt_s() const { return models_.front().dt_s; }
   unsigned threads() const { return threads_; }
+  BatchKernel kernel() const { return kernel_; }  ///< never automatic: the one chosen
 
   /// Every load series. InputError for an empty record or a non-finite sample (naming the record
   /// and sample).
@@ -107,6 +126,7 @@ class BatchEngine {
   std::vector<double> stations_ft_;
   std::vector<double> packed_;  // per model: order, a[1..n], b_cg[0..n+1], b_per_ft[0..n+1]
   unsigned threads_ = 1;
+  BatchKernel kernel_ = BatchKernel::baseline;
 };
 
 }  // namespace gustload
