@@ -14,6 +14,11 @@
 
 #include "gustload/errors.hpp"
 
+// The kernel's vector arguments never cross a call: every kernel function is inlined into a
+// function compiled for one instruction set, so GCC's note on the AVX calling convention does not
+// apply. (File-wide: GCC emits it when the templates are instantiated, at the end of the file.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gustload {
 namespace {
 
@@ -135,11 +140,6 @@ inline void stream_store(double* __restrict dst, const double* __restrict src, s
 // instantiated inside functions compiled for each instruction set (run_group_* below). Every
 // function here is always_inline so it is compiled for the instruction set of its caller.
 #define GUSTLOAD_KERNEL __attribute__((always_inline)) static inline
-
-// The kernel's vector arguments never cross a call: every function is inlined into a function
-// compiled for one instruction set, so the AVX ABI note does not apply.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 // GCC ignores vector_size with a template-dependent size, so the types are spelt out per width.
 typedef double V8 __attribute__((vector_size(64)));
@@ -721,7 +721,6 @@ struct Kernel {
 };
 
 #undef GUSTLOAD_KERNEL
-#pragma GCC diagnostic pop
 
 // One function per instruction set; each inlines the whole kernel, so one binary serves every
 // x86-64 (no -march=native) and the widest kernel the CPU has is picked at run time.
