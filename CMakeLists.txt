@@ -53,6 +53,27 @@ if(GUSTLOAD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Python module (python/, docs/python.md). On by default when top-level and pybind11 and a Python 3
+# with its development files are found; never with the sanitizers (an ASan-built extension cannot
+# load into a normal interpreter). /usr/bin/python3 is preferred: it has Debian's numpy.
+set(GUSTLOAD_PYTHON_DEFAULT OFF)
+if(GUSTLOAD_TOP_LEVEL AND NOT GUSTLOAD_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the module")
+  endif()
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(GUSTLOAD_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(GUSTLOAD_BUILD_PYTHON "Build the Python module (pybind11 + NumPy)" ${GUSTLOAD_PYTHON_DEFAULT})
+if(GUSTLOAD_BUILD_PYTHON AND GUSTLOAD_SANITIZE)
+  message(WARNING "GUSTLOAD_BUILD_PYTHON is ignored with GUSTLOAD_SANITIZE")
+elseif(GUSTLOAD_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(GUSTLOAD_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

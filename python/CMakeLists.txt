@@ -1,0 +1,61 @@
+# The Python module gustload (docs/python.md): the extension gustload._gustload (one translation
+# unit, gustload linked statically) and the package python/gustload/, laid out in the build tree
+# as <build>/python/gustload/ so that PYTHONPATH=<build>/python imports it without installing.
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+set(GUSTLOAD_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/gustload)
+# NO_EXTRAS: no LTO (the static library is not LTO-built; LTO only slowed the link).
+pybind11_add_module(gustload_python MODULE NO_EXTRAS gustload_py.cpp)
+set_target_properties(gustload_python PROPERTIES
+  OUTPUT_NAME _gustload
+  LIBRARY_OUTPUT_DIRECTORY ${GUSTLOAD_PYTHON_PACKAGE_DIR})
+target_link_libraries(gustload_python PRIVATE gustload::gustload fmt::fmt gustload_warnings)
+target_compile_definitions(gustload_python PRIVATE GUSTLOAD_VERSION="${PROJECT_VERSION}")
+
+# The pure-Python part of the package, copied at configure time (re-copied when it changes).
+file(GLOB GUSTLOAD_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gustload/*.py)
+foreach(source ${GUSTLOAD_PYTHON_SOURCES})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${GUSTLOAD_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
+endforeach()
+
+if(GUSTLOAD_INSTALL)
+  include(GNUInstallDirs)
+  # A site-packages directory under the prefix (the posix_prefix layout that venvs use too).
+  set(GUSTLOAD_PYTHON_INSTALL_DIR
+      "${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+      CACHE STRING "Where the gustload Python package is installed, relative to the prefix")
+  install(TARGETS gustload_python LIBRARY DESTINATION ${GUSTLOAD_PYTHON_INSTALL_DIR}/gustload
+          COMPONENT python)
+  install(FILES ${GUSTLOAD_PYTHON_SOURCES} DESTINATION ${GUSTLOAD_PYTHON_INSTALL_DIR}/gustload
+          COMPONENT python)
+endif()
+
+if(GUSTLOAD_BUILD_TESTS)
+  # unittest (standard library): no test dependency beyond numpy and scipy.
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "GUSTLOAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "PYTHONDONTWRITEBYTECODE=1")
+  file(GLOB GUSTLOAD_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file ${GUSTLOAD_PYTHON_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${Python_EXECUTABLE} -m unittest -v ${test_name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    set_tests_properties(python.${test_name} PROPERTIES LABELS python ENVIRONMENT "${python_env}")
+  endforeach()
+  add_test(NAME python.example_fig12
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/fig12.py)
+  set_tests_properties(python.example_fig12 PROPERTIES LABELS python ENVIRONMENT "${python_env}"
+                       PASS_REGULAR_EXPRESSION "model 3 +-0\\.3502 g at 0\\.04 s")
+  if(GUSTLOAD_INSTALL)
+    # The install rule: the python component into a scratch prefix, imported from there alone.
+    set(prefix ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+    add_test(NAME python.install
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
+                     -DPYTHON=${Python_EXECUTABLE}
+                     -DSITE=${prefix}/${GUSTLOAD_PYTHON_INSTALL_DIR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.cmake)
+    set_tests_properties(python.install PROPERTIES LABELS python)
+  endif()
+endif()

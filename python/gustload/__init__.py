@@ -1,0 +1,15 @@
+"""gustload: aircraft normal-acceleration prediction due to vertical gusts.
+
+Buck & Newman, "Aircraft Acceleration Prediction Due to Atmospheric Disturbances with Flight Data
+Validation" (J. Aircraft 2006): four linear pitch-plunge gust-response models, the triangle-hold
+discretization (Eq. 17) into a difference equation (Eq. 19), simulation against vertical winds,
+and comparison with accelerometer records.
+
+Units are the paper's: ft, ft/s, s, slug, rad; loads dn in g. A station d is ft from the centre of
+gravity, positive FORWARD; the vertical gust w_g and the load increment dn are positive DOWN.
+Arrays are float64 NumPy arrays. Bad input raises gustload.InputError (a ValueError) whose message
+names the file, line or field. See docs/python.md.
+"""
+
+from ._gustload import *  # noqa: F401,F403 -- the compiled API
+from ._gustload import InputError, InternalError, __version__  # noqa: F401 -- named explicitly
