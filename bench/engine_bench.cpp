@@ -136,9 +136,13 @@ double plain_statistics(const std::vector<PlainFilter>& filters,
   return check;
 }
 
-// ---- memcpy bound: the same bytes, split over the same threads --------------------------------
+// ---- copy-bandwidth bound: the same bytes, split over the same threads ------------------------
 
-double memcpy_seconds(std::size_t bytes, unsigned threads, int repeats) {
+// Seconds to move `bytes_moved` bytes (read + written) at the machine's memcpy bandwidth. A copy
+// of n bytes reads n and writes n, so it moves 2n (STREAM's convention for Copy): the bound for a
+// job that reads + writes B bytes is the time of a memcpy of B / 2.
+double copy_bound_seconds(std::size_t bytes_moved, unsigned threads, int repeats) {
+  const std::size_t bytes = bytes_moved / 2;
   std::vector<char> src(bytes, 1), dst(bytes, 0);  // touched: no page faults in the timing
   double best = 1e300;
   for (int rep = 0; rep < repeats; ++rep) {
@@ -298,7 +302,7 @@ int compare_main(int argc, char** argv) {
       best_cpu_seconds(3, [&] { benchmark::DoNotOptimize(engine3_single.statistics(winds)); });
   const std::size_t stats_bytes =
       all.size() * sizeof(double) + stats.size() * 3 * sizeof(double);  // in + (max, min, rms)
-  const double t_copy_stats = memcpy_seconds(stats_bytes, T, reps);
+  const double t_copy_stats = copy_bound_seconds(stats_bytes, T, reps);
 
   // Series job: every load sample written, in chunks of records so memory stays bounded.
   const std::size_t M = models.size(), S = kThreeStations.size();
@@ -314,7 +318,7 @@ int compare_main(int argc, char** argv) {
   };
   const double t_series = best_seconds(reps, run_series);
   const std::size_t series_bytes_chunk = chunk * samples * (1 + M * S) * sizeof(double);
-  const double t_copy_series = memcpy_seconds(series_bytes_chunk, T, reps) *
+  const double t_copy_series = copy_bound_seconds(series_bytes_chunk, T, reps) *
                                static_cast<double>(records) / static_cast<double>(chunk);
 
   // Plain loop (one thread) on the statistics job.

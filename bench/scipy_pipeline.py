@@ -85,7 +85,11 @@ def report(c, s, fmt):
     T = c["threads"]
     speedup_scipy = s["scipy_stats_s"] / c["engine_stats_s"]
     speedup_plain = c["plain_stats_s"] / c["engine_stats_s"]
-    bandwidth = c["memcpy_stats_s"] / c["engine_stats_s"]
+    # Bandwidth: the series job is the one that reads and writes (240 MB in, 2880 MB out at full
+    # size); the statistics job writes almost nothing and trades traffic for arithmetic.
+    bandwidth = c["memcpy_series_s"] / c["engine_series_s"]
+    bandwidth_stats = c["memcpy_stats_s"] / c["engine_stats_s"]
+    copy_gbps = c["memcpy_series_bytes"] / c["memcpy_series_s"] / 1e9
     cost_100 = c["engine_stats_100_stations_s"] / c["engine_stats_s"]
     stream_ratio = c["streaming_s_per_sample"] / c["batch_core_s_per_sample"]
     max_diff = max(s["max_abs_diff_series_g"], s["max_abs_diff_stats_g"])
@@ -94,6 +98,10 @@ def report(c, s, fmt):
             "speedup_vs_scipy": speedup_scipy,
             "speedup_vs_plain": speedup_plain,
             "bandwidth_fraction": bandwidth,
+            "bandwidth_fraction_statistics_job": bandwidth_stats,
+            "speedup_vs_scipy_series_job": s["scipy_series_s"] / c["engine_series_s"],
+            "jobs": "speedups, 100/3 stations and streaming: job 1 (peak and rms); "
+                    "bandwidth_fraction: job 2 (every load sample written)",
             "cost_100_over_3_stations": cost_100,
             "streaming_over_batch": stream_ratio,
             "max_abs_diff_g": max_diff,
@@ -121,8 +129,8 @@ def report(c, s, fmt):
         f"engine is {speedup_scipy:.0f}x faster   (target >= 40x)")
     row("plain C++ loop, one filter per station, 1 thread", c["plain_stats_s"],
         f"engine is {speedup_plain:.1f}x faster")
-    row(f"memcpy of the bytes read + written ({mb(c['memcpy_stats_bytes'])}, {T} threads)",
-        c["memcpy_stats_s"], f"engine at {100 * bandwidth:.0f}% of it   (target >= 50%)")
+    row(f"copy-bandwidth bound for the {mb(c['memcpy_stats_bytes'])} read + written",
+        c["memcpy_stats_s"], f"engine at {100 * bandwidth_stats:.0f}% of it (compute-bound)")
     row("gustload batch engine, 100 stations", c["engine_stats_100_stations_s"],
         f"{cost_100:.2f}x the 3-station cost   (target <= 3x)")
     print(f"  {'streaming engine, 1 stream, push + read 12 loads':<56} "
@@ -138,8 +146,10 @@ def report(c, s, fmt):
     row(f"gustload batch engine, {T} threads", c["engine_series_s"], "1")
     row("SciPy: lfilter per model and station", s["scipy_series_s"],
         f"engine is {s['scipy_series_s'] / c['engine_series_s']:.0f}x faster")
-    row(f"memcpy of the bytes read + written ({mb(c['memcpy_series_bytes'])}, {T} threads)",
-        c["memcpy_series_s"], f"engine at {100 * c['memcpy_series_s'] / c['engine_series_s']:.0f}% of it")
+    row(f"copy-bandwidth bound for the {mb(c['memcpy_series_bytes'])} read + written",
+        c["memcpy_series_s"], f"engine at {100 * bandwidth:.0f}% of it   (target >= 50%)")
+    print(f"  (copy bandwidth: memcpy with {T} threads moves {copy_gbps:.1f} GB/s, read + written "
+          f"counted, as STREAM does)")
     print()
     print(f"  largest |engine - SciPy|: {s['max_abs_diff_series_g']:.3g} g over every load sample, "
           f"{s['max_abs_diff_stats_g']:.3g} g over the peaks and rms values")

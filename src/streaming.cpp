@@ -13,6 +13,7 @@ namespace gustload {
 namespace {
 
 constexpr int kMaxOrder = 8;
+constexpr int kFastLoadGroups = 4;  // the fast path serves up to 32 loads (4 models x 8 stations)
 
 // Raw view of the engine's arrays for the kernels (all sized at construction).
 struct StepData {
@@ -109,6 +110,82 @@ __attribute__((always_inline)) inline void step_fixed(const StepData& s, double 
   }
 }
 
+// The real-time common case, 4 models or fewer with order 3 or less (the paper's family): the 8
+// recursions in one 8-lane vector (order padded to 3 with zero coefficients, which adds exact
+// zeros), and the loads gathered straight from the lanes: load o = y[cg_lane[o]] + d[o]
+// y[per_ft_lane[o]], 8 loads per two permutes and one multiply-add, in [model][station] order.
+// Everything lives in one block (FastLayout) so a push touches a few cache lines and no pointer
+// table; the kernel is picked once per engine for the CPU's instruction set.
+struct FastLayout {
+  static constexpr int c = 0;   // c[j][r], j = 0..4: multiplies u[n - j]
+  static constexpr int a = 40;  // a[i][r], i = 0..2: multiplies y_r[out - 1 - i]
+  static constexpr int y = 64;  // y[i][r], i = 0..2: history, row 0 the latest output
+  static constexpr int w = 88;  // u[n], u[n-1], ..., u[n-4]
+  static constexpr int d = 96;  // station of each load [ft], groups x 8
+  static constexpr int size(int groups) { return d + 8 * groups; }
+};
+typedef long long Index __attribute__((vector_size(8 * sizeof(long long))));
+
+template <int Unused>
+__attribute__((always_inline)) inline void fast_body(double* __restrict block,
+                                                     const long long* __restrict lanes,
+                                                     double* __restrict loads, int groups,
+                                                     double u) {
+  double* w = block + FastLayout::w;
+  const double* c = block + FastLayout::c;
+  const double* a = block + FastLayout::a;
+  double* y = block + FastLayout::y;
+  const double w1 = w[0], w2 = w[1], w3 = w[2], w4 = w[3];
+  w[4] = w4, w[3] = w3, w[2] = w2, w[1] = w1, w[0] = u;
+  Vec cv, acc, acc2, y0, y1, y2;
+  std::memcpy(&cv, c, sizeof(Vec));
+  acc = cv * u;
+  std::memcpy(&cv, c + 8, sizeof(Vec));
+  acc2 = cv * w1;
+  std::memcpy(&cv, c + 16, sizeof(Vec));
+  acc += cv * w2;
+  std::memcpy(&cv, c + 24, sizeof(Vec));
+  acc2 += cv * w3;
+  std::memcpy(&cv, c + 32, sizeof(Vec));
+  acc += cv * w4;
+  acc += acc2;
+  std::memcpy(&y0, y, sizeof(Vec));
+  std::memcpy(&y1, y + 8, sizeof(Vec));
+  std::memcpy(&y2, y + 16, sizeof(Vec));
+  std::memcpy(&cv, a + 16, sizeof(Vec));
+  acc -= cv * y2;
+  std::memcpy(&cv, a + 8, sizeof(Vec));
+  acc -= cv * y1;
+  std::memcpy(&cv, a, sizeof(Vec));
+  acc -= cv * y0;  // the latest output last: the only term on the recursion's critical path
+  std::memcpy(y + 16, &y1, sizeof(Vec));
+  std::memcpy(y + 8, &y0, sizeof(Vec));
+  std::memcpy(y, &acc, sizeof(Vec));
+  const double* dq = block + FastLayout::d;
+  for (int g = 0; g < groups; ++g) {
+    Index ic, ip;
+    Vec d;
+    std::memcpy(&ic, lanes + 8 * g, sizeof(Index));
+    std::memcpy(&ip, lanes + 8 * (groups + g), sizeof(Index));
+    std::memcpy(&d, dq + 8 * g, sizeof(Vec));
+    const Vec out = __builtin_shuffle(acc, ic) + d * __builtin_shuffle(acc, ip);
+    std::memcpy(loads + 8 * g, &out, sizeof(Vec));
+  }
+}
+
+__attribute__((target("arch=x86-64-v4"))) void fast_step_v4(double* block, const long long* lanes,
+                                                            double* loads, int groups, double u) {
+  fast_body<4>(block, lanes, loads, groups, u);
+}
+__attribute__((target("arch=x86-64-v3"))) void fast_step_v3(double* block, const long long* lanes,
+                                                            double* loads, int groups, double u) {
+  fast_body<3>(block, lanes, loads, groups, u);
+}
+void fast_step_baseline(double* block, const long long* lanes, double* loads, int groups,
+                        double u) {
+  fast_body<1>(block, lanes, loads, groups, u);
+}
+
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten)) void
 step_one(const StepData& s, double u) {
   if (s.lanes == 8) {
@@ -181,15 +258,20 @@ StreamingEngine::StreamingEngine(std::vector<DiscreteModel> models, std::vector<
   for (std::size_t m = 0; m < M; ++m) {
     latency_.push_back(alignment_ == Alignment::common ? max_latency_ : anticipates_[m]);
   }
-  const int N = order_;
   lanes_ = (2 * M + 7) / 8 * 8;
+  load_count_ = M * stations_ft_.size();
+  const std::size_t load_groups = (load_count_ + 7) / 8;
+  const bool fast =
+      lanes_ == 8 && order_ <= 3 && load_groups <= static_cast<std::size_t>(kFastLoadGroups);
+  if (fast) order_ = 3;  // zero coefficients pad every model to the fast kernel's order
+  const int N = order_;
   c_.assign(static_cast<std::size_t>(N + 2) * lanes_, 0.0);
   a_.assign(static_cast<std::size_t>(std::max(N, 1)) * lanes_, 0.0);
   y_.assign(static_cast<std::size_t>(N + 2) * lanes_, 0.0);  // N rows + 2 scratch rows
   saved_y_.assign(y_.size(), 0.0);
   window_.assign(static_cast<std::size_t>(N + 2), 0.0);
   lagged_.assign(lanes_, 0.0);
-  loads_.assign(M * stations_ft_.size(), 0.0);
+  loads_.assign(fast ? load_groups * 8 : load_count_, 0.0);
   for (std::size_t m = 0; m < M; ++m) {
     const DiscreteModel& dm = models[m];
     const double a0 = dm.a[0];
@@ -213,6 +295,23 @@ StreamingEngine::StreamingEngine(std::vector<DiscreteModel> models, std::vector<
   for (double v : a_) {
     if (!std::isfinite(v)) throw InputError("streaming engine: non-finite coefficient");
   }
+  if (fast) {
+    fast_groups_ = static_cast<int>(load_groups);
+    fast_block_.assign(FastLayout::size(fast_groups_), 0.0);
+    std::copy(c_.begin(), c_.end(), fast_block_.begin() + FastLayout::c);  // 5 x 8
+    std::copy(a_.begin(), a_.end(), fast_block_.begin() + FastLayout::a);  // 3 x 8
+    fast_lanes_.assign(2 * load_groups * 8, 0);
+    const std::size_t S = stations_ft_.size();
+    for (std::size_t o = 0; o < load_count_; ++o) {
+      fast_lanes_[o] = static_cast<long long>(2 * (o / S));                        // y_cg
+      fast_lanes_[load_groups * 8 + o] = static_cast<long long>(2 * (o / S) + 1);  // y_per_ft
+      fast_block_[FastLayout::d + o] = stations_ft_[o % S];
+    }
+    __builtin_cpu_init();
+    fast_kernel_ = __builtin_cpu_supports("x86-64-v4")   ? &fast_step_v4
+                   : __builtin_cpu_supports("x86-64-v3") ? &fast_step_v3
+                                                         : &fast_step_baseline;
+  }
 }
 
 StreamingEngine StreamingEngine::for_condition(const FlightPoint& point,
@@ -228,6 +327,26 @@ StreamingEngine StreamingEngine::for_condition(const FlightPoint& point,
 }
 
 void StreamingEngine::step(double u, bool finishing) noexcept {
+  if (fast_kernel_ != nullptr) {
+    double* y = fast_block_.data() + FastLayout::y;
+    double saved[3 * 8];
+    if (finishing) std::memcpy(saved, y, sizeof saved);
+    fast_kernel_(fast_block_.data(), fast_lanes_.data(), loads_.data(), fast_groups_, u);
+    if (finishing) {
+      // Only lagged recursions advance: the others already delivered the last sample.
+      for (std::size_t r = 0; r < 8; ++r) {
+        if (lagged_[r] != 0) continue;
+        for (std::size_t i = 0; i < 3; ++i) y[i * 8 + r] = saved[i * 8 + r];
+      }
+      const std::size_t S = stations_ft_.size();
+      for (std::size_t m = 0; m < latency_.size(); ++m) {
+        for (std::size_t q = 0; q < S; ++q) {
+          loads_[m * S + q] = y[2 * m] + stations_ft_[q] * y[2 * m + 1];
+        }
+      }
+    }
+    return;
+  }
   const StepData s{
       order_,         lanes_,        c_.data(),           a_.data(),       y_.data(),
       window_.data(), loads_.data(), stations_ft_.data(), latency_.size(), stations_ft_.size()};
@@ -249,7 +368,7 @@ void StreamingEngine::step(double u, bool finishing) noexcept {
   }
 }
 
-bool StreamingEngine::push(double wg) noexcept {
+bool StreamingEngine::push_general(double wg) noexcept {
   if (finished_ || !std::isfinite(wg)) return false;
   step(wg, false);
   ++pushed_;
@@ -257,7 +376,7 @@ bool StreamingEngine::push(double wg) noexcept {
 }
 
 std::size_t StreamingEngine::push(std::span<const double> wg, std::span<double> loads_out) {
-  const std::size_t row = loads_.size();
+  const std::size_t row = load_count_;
   if (loads_out.size() / row < wg.size()) {
     throw InputError(fmt::format("streaming engine: {} samples need {} load values, got {}",
                                  wg.size(), wg.size() * row, loads_out.size()));
@@ -275,13 +394,16 @@ void StreamingEngine::finish() noexcept {
   finished_ = true;
   bool any_lag = false;
   for (int l : latency_) any_lag |= l != 0;
-  if (any_lag) step(window_[0], true);
+  if (any_lag) step(fast_kernel_ != nullptr ? fast_block_[FastLayout::w] : window_[0], true);
 }
 
 void StreamingEngine::reset() noexcept {
   std::fill(y_.begin(), y_.end(), 0.0);
   std::fill(window_.begin(), window_.end(), 0.0);
   std::fill(loads_.begin(), loads_.end(), 0.0);
+  if (!fast_block_.empty()) {
+    std::fill(fast_block_.begin() + FastLayout::y, fast_block_.begin() + FastLayout::d, 0.0);
+  }
   pushed_ = 0;
   finished_ = false;
 }

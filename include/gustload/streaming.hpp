@@ -25,6 +25,7 @@
 // final sample's loads become available; the stream then equals simulate() sample for sample.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -52,7 +53,14 @@ class StreamingEngine {
 
   /// Pushes one wind sample w_g [ft/s]. false (state unchanged) for a non-finite sample or after
   /// finish() (reset() first). No allocation, lock or I/O.
-  [[nodiscard]] bool push(double wg_ftps) noexcept;
+  /// Inline: the real-time path is one test and one call of the kernel chosen for this CPU.
+  [[nodiscard]] bool push(double wg_ftps) noexcept {
+    if (fast_kernel_ == nullptr || finished_ || !std::isfinite(wg_ftps))
+      return push_general(wg_ftps);
+    fast_kernel_(fast_block_.data(), fast_lanes_.data(), loads_.data(), fast_groups_, wg_ftps);
+    ++pushed_;
+    return true;
+  }
 
   /// Pushes a block; after each sample i, writes every load to row i of loads_out (row-major
   /// [sample][model][station], models() * stations() values a row). Returns the number of
@@ -68,7 +76,7 @@ class StreamingEngine {
   void reset() noexcept;
 
   /// Current loads dn [g], [model][station]: model m's refer to sample sample_index(m).
-  std::span<const double> loads_g() const noexcept { return loads_; }
+  std::span<const double> loads_g() const noexcept { return {loads_.data(), load_count_}; }
   double load_g(std::size_t model, std::size_t station) const noexcept {
     return loads_[model * stations_ft_.size() + station];
   }
@@ -87,6 +95,7 @@ class StreamingEngine {
 
  private:
   void step(double u, bool finishing) noexcept;
+  bool push_general(double wg_ftps) noexcept;
 
   Alignment alignment_;
   double dt_s_ = 0;
@@ -102,7 +111,17 @@ class StreamingEngine {
   std::vector<double> saved_y_;  // for finish()
   std::vector<double> window_;   // u[n], u[n-1], ..., u[n-N-1]
   std::vector<double> lagged_;   // lanes: 1 for recursions with latency 1 (rest at sample -1)
-  std::vector<double> loads_;    // M x S
+  std::vector<double> loads_;    // M x S (padded to whole vectors on the fast path)
+  std::size_t load_count_ = 0;   // M x S
+  // Fast path (8 lanes, order <= 3, up to 32 loads): one block with the coefficients, history,
+  // input window and the station of each load; the lanes each load reads; the kernel picked for
+  // this CPU at construction (nullptr: the general path above).
+  using FastKernel = void (*)(double* block, const long long* lanes, double* loads, int groups,
+                              double u);
+  FastKernel fast_kernel_ = nullptr;
+  std::vector<double> fast_block_;
+  std::vector<long long> fast_lanes_;  // y_cg lanes, then y_per_ft lanes: groups x 8 each
+  int fast_groups_ = 0;
   std::uint64_t pushed_ = 0;
   bool finished_ = false;
 };
