@@ -344,3 +344,83 @@ void UniformResampler::add(double t_s, std::span<const double> values) {
 }
 
 }  // namespace gustload
+
+namespace gustload {
+
+IndexCheck::IndexCheck(const CsvReader& csv, IndexLimits limits)
+    : csv_(csv), limits_(std::move(limits)) {}
+
+void IndexCheck::add(double index, double t_s) {
+  const std::size_t col = limits_.column;
+  if (rows_ > 0) {
+    const std::string unit = limits_.unit.empty() ? "" : fmt::format(" {}", limits_.unit);
+    if (!(index > previous_index_)) {
+      csv_.fail(col, fmt::format("{} {}{} does not increase (previous row: {}{}); the {} must be "
+                                 "strictly increasing",
+                                 limits_.noun, index, unit, previous_index_, unit, limits_.noun));
+    }
+    const double gap = t_s - previous_t_;
+    if (gap > limits_.max_gap_s) {
+      csv_.fail(col, fmt::format("gap of {:.6g} s since the previous row exceeds the limit of {} s "
+                                 "(--max-gap)",
+                                 gap, limits_.max_gap_s));
+    }
+    if ((t_s - first_t_) / limits_.dt_s >= limits_.max_samples) {
+      csv_.fail(col, fmt::format("the record would need more than {} samples at h = {} s",
+                                 limits_.max_samples, limits_.dt_s));
+    }
+    // A strictly increasing index can still round to an equal time (offset, unit conversion).
+    if (!(t_s > previous_t_)) {
+      csv_.fail(col, fmt::format("{} {}{} gives t = {} s, not after the previous row's {} s",
+                                 limits_.noun, index, unit, t_s, previous_t_));
+    }
+  } else {
+    first_t_ = t_s;
+  }
+  previous_index_ = index;
+  previous_t_ = t_s;
+  ++rows_;
+}
+
+void IndexCheck::finish() const {
+  if (rows_ < 2) {
+    throw InputError(
+        fmt::format("{}: {} data row(s); {} needs at least 2", csv_.path(), rows_, limits_.record));
+  }
+}
+
+void require_grid_options(const std::string& path, double dt_s, double max_gap_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0)) {
+    throw InputError(
+        fmt::format("{}: the sample interval h = {} s must be finite and > 0", path, dt_s));
+  }
+  if (!(std::isfinite(max_gap_s) && max_gap_s > 0)) {
+    throw InputError(fmt::format("{}: the gap limit {} s must be finite and > 0", path, max_gap_s));
+  }
+}
+
+UniformResampler read_resampled(CsvReader& csv, const ResampleSpec& spec) {
+  std::vector<std::size_t> columns{spec.index.column};
+  for (const auto& v : spec.values) columns.push_back(v.column);
+  csv.select(columns);
+  const double h = spec.index.dt_s;
+  const std::size_t channels = spec.values.size();
+  std::vector<double> row(columns.size()), values(channels);
+  IndexCheck check(csv, spec.index);
+  UniformResampler resampler(h, spec.origin_s.value_or(0.0), channels);
+  while (csv.next(row)) {
+    const double t = row[0] * spec.index_to_s + spec.time_offset_s;
+    check.add(row[0], t);
+    if (check.rows() == 1 && !spec.origin_s) resampler = UniformResampler(h, t, channels);
+    for (std::size_t c = 0; c < channels; ++c) {
+      double v = row[c + 1] * spec.values[c].scale;
+      if (spec.values[c].offset != 0) v += spec.values[c].offset;
+      values[c] = v;
+    }
+    resampler.add(t, values);
+  }
+  check.finish();
+  return resampler;
+}
+
+}  // namespace gustload

@@ -1,7 +1,6 @@
 // Wind-field CSV files (the file: spec; docs/wind.md): streamed, converted, resampled.
 #include <fmt/format.h>
 
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -23,14 +22,7 @@ bool unit_is(const std::string& unit, std::initializer_list<const char*> names) 
 }  // namespace
 
 WindSeries read_wind_file(const std::string& path, const WindContext& context) {
-  if (!(std::isfinite(context.dt_s) && context.dt_s > 0)) {
-    throw InputError(
-        fmt::format("{}: the sample interval h = {} s must be finite and > 0", path, context.dt_s));
-  }
-  if (!(std::isfinite(context.max_gap_s) && context.max_gap_s > 0)) {
-    throw InputError(
-        fmt::format("{}: the gap limit {} s must be finite and > 0", path, context.max_gap_s));
-  }
+  require_grid_options(path, context.dt_s, context.max_gap_s);
   CsvReader csv(path);
   const auto t_col = csv.find_column("t");
   const auto x_col = csv.find_column("x");
@@ -93,46 +85,16 @@ WindSeries read_wind_file(const std::string& path, const WindContext& context) {
     }
   }
 
-  csv.select({index_col, wg_col});
-  std::array<double, 2> row{};
-  UniformResampler resampler(context.dt_s, 0.0, 1);
-  bool have_origin = false;
-  double previous_index = 0;
-  while (csv.next(row)) {
-    const double t = row[0] * index_to_s;
-    const double w = row[1] * wg_to_ftps;
-    if (!have_origin) {
-      // The grid starts at the file's first time stamp.
-      resampler = UniformResampler(context.dt_s, t, 1);
-      have_origin = true;
-    } else {
-      if (!(row[0] > previous_index)) {
-        csv.fail(index_col, fmt::format("index {} does not increase (previous row: {}); the index "
-                                        "must be strictly increasing",
-                                        row[0], previous_index));
-      }
-      const double gap = t - resampler.last_time();
-      if (gap > context.max_gap_s) {
-        csv.fail(index_col,
-                 fmt::format("gap of {:.6g} s since the previous row exceeds the limit of {} s "
-                             "(--max-gap)",
-                             gap, context.max_gap_s));
-      }
-      if ((t - resampler.first_time()) / context.dt_s >= static_cast<double>(kMaxWindSamples)) {
-        csv.fail(index_col, fmt::format("the record would need more than {} samples at h = {} s",
-                                        kMaxWindSamples, context.dt_s));
-      }
-    }
-    if (t <= resampler.last_time() && !resampler.empty()) {
-      csv.fail(index_col, "index does not increase after conversion to time");
-    }
-    resampler.add(t, std::span<const double>(&w, 1));
-    previous_index = row[0];
-  }
-  if (resampler.count() < 2) {
-    throw InputError(
-        fmt::format("{}: {} data row(s); a wind needs at least 2", path, resampler.count()));
-  }
+  ResampleSpec spec;
+  spec.index.column = index_col;
+  spec.index.record = "a wind";
+  spec.index.dt_s = context.dt_s;
+  spec.index.max_gap_s = context.max_gap_s;
+  spec.index.max_samples = static_cast<double>(kMaxWindSamples);
+  spec.index_to_s = index_to_s;
+  spec.values.push_back({wg_col, wg_to_ftps});
+  // origin_s unset: the grid starts at the file's first time stamp.
+  UniformResampler resampler = read_resampled(csv, spec);
   WindSeries out;
   out.dt_s = context.dt_s;
   out.t0_s = resampler.first_output_time();

@@ -193,5 +193,102 @@ TEST(UniformResampler, AnOffsetOriginStartsAtTheFirstGridTimeInsideTheRecord) {
   EXPECT_NEAR(r.output()[0][3], 4.5, 1e-12);
 }
 
+// The index checks shared by wind and flight-data files (IndexCheck, src/csv.cpp). Each expected
+// message is IndexCheck's own format with the file's numbers: "PATH, line N, column C (label): "
+// from CsvReader::fail, the gap 2.75 - 0.5 = 2.25 s worked by hand.
+ResampleSpec wind_like_spec() {
+  ResampleSpec spec;
+  spec.index.record = "a wind";
+  spec.index.dt_s = 0.5;
+  spec.index.max_gap_s = 1.0;
+  spec.values.push_back({1});
+  return spec;
+}
+
+// The InputError message of reading the file with read_resampled(spec), or "".
+std::string resample_error(const std::string& path, const ResampleSpec& spec) {
+  return error_of([&] {
+    CsvReader csv(path);
+    read_resampled(csv, spec);
+  });
+}
+
+TEST(IndexCheck, RejectsANonIncreasingIndexAGapOverTheLimitAndTooFewRows) {
+  struct Case {
+    const char* name;
+    const char* rows;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"repeat.csv", "0, 1\n0.5, 2\n0.5, 3\n",
+       ", line 4, column 1 (t [s]): index 0.5 does not increase (previous row: 0.5); the index "
+       "must be strictly increasing"},
+      {"back.csv", "0, 1\n0.5, 2\n0.25, 3\n",
+       ", line 4, column 1 (t [s]): index 0.25 does not increase (previous row: 0.5)"},
+      {"gap.csv", "0, 1\n0.5, 2\n2.75, 3\n",
+       ", line 4, column 1 (t [s]): gap of 2.25 s since the previous row exceeds the limit of 1 s "
+       "(--max-gap)"},
+      {"one.csv", "0, 1\n", ": 1 data row(s); a wind needs at least 2"},
+      {"none.csv", "# no data\n", ": 0 data row(s); a wind needs at least 2"},
+  };
+  for (const auto& c : cases) {
+    const auto path = write_temp(c.name, std::string("t [s], wg [ft/s]\n") + c.rows);
+    const std::string msg = resample_error(path, wind_like_spec());
+    EXPECT_NE(msg.find(path + c.expected), std::string::npos) << c.name << ": " << msg;
+  }
+}
+
+TEST(IndexCheck, NamesTheIndexAsToldAndLimitsTheRecordLength) {
+  // A flight-data time column: noun "time", unit "s".
+  const auto back = write_temp("time.csv", "t [s], nz [g]\n0.3, 0\n0.2, 0\n");
+  auto spec = wind_like_spec();
+  spec.index.noun = "time";
+  spec.index.unit = "s";
+  std::string msg = resample_error(back, spec);
+  EXPECT_NE(msg.find("line 3, column 1 (t [s]): time 0.2 s does not increase (previous row: 0.3 "
+                     "s); the time must be strictly increasing"),
+            std::string::npos)
+      << msg;
+  // (1.0 - 0) / 0.1 = 10 steps of h reaches max_samples = 10 at the third row.
+  const auto long_record = write_temp("long.csv", "t [s], wg [ft/s]\n0, 0\n0.5, 0\n1.0, 0\n");
+  spec = wind_like_spec();
+  spec.index.dt_s = 0.1;
+  spec.index.max_samples = 10;
+  msg = resample_error(long_record, spec);
+  EXPECT_NE(msg.find("line 4, column 1 (t [s]): the record would need more than 10 samples at h = "
+                     "0.1 s"),
+            std::string::npos)
+      << msg;
+  // An increasing index whose times round to the same value: 1e17 + 1 == 1e17 + 2 in doubles.
+  const auto rounded = write_temp("rounded.csv", "t [s], wg [ft/s]\n1, 0\n2, 0\n");
+  spec = wind_like_spec();
+  spec.time_offset_s = 1e17;
+  msg = resample_error(rounded, spec);
+  EXPECT_NE(msg.find("line 3, column 1 (t [s]): index 2 gives t = 1e+17 s, not after the previous "
+                     "row's 1e+17 s"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(ReadResampled, ConvertsIndexAndValuesAndStartsTheGridAtTheFirstTime) {
+  // x [ft] at V = 2 ft/s: t = x / 2 = 0.25, 0.75, 1.25 s; v = 3 raw + 1 = 1, 7, 4.
+  // Grid from the first time, h = 0.25: t = 0.25 .. 1.25, interpolated linearly.
+  const auto path =
+      write_temp("x.csv", "x [ft], note, v [ft/s]\n0.5, a, 0\n1.5, b, 2\n2.5, c, 1\n");
+  ResampleSpec spec;
+  spec.index.dt_s = 0.25;
+  spec.index_to_s = 0.5;
+  spec.values.push_back({2, 3.0, 1.0});
+  CsvReader csv(path);
+  UniformResampler r = read_resampled(csv, spec);
+  EXPECT_EQ(r.count(), 3u);
+  EXPECT_EQ(r.first_time(), 0.25);
+  EXPECT_EQ(r.first_output_time(), 0.25);
+  const std::vector<double> expected{1, 4, 7, 5.5, 4};
+  ASSERT_EQ(r.output()[0].size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(r.output()[0][k], expected[k], 1e-12) << k;
+}
+
 }  // namespace
 }  // namespace gustload

@@ -13,10 +13,15 @@
 // InputError naming the file, line and column. The reader holds one buffer (1 MiB by default,
 // growing only for a longer line, up to 64 MiB), never the whole file, so memory is bounded for any
 // number of rows.
+//
+// Indexed records (wind and flight data): IndexCheck holds the checks of the index column
+// (strictly increasing, gap limit, size limit, at least 2 rows) and read_resampled() streams an
+// index column and value columns through it onto a uniform grid (UniformResampler).
 #pragma once
 
 #include <cstddef>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -123,6 +128,66 @@ class UniformResampler {
   std::vector<double> last_values_;
   std::vector<std::vector<double>> out_;
 };
+
+/// The index column (time or distance flown) of a record and its limits, as IndexCheck and
+/// read_resampled() use them; the names (string literals) only shape the messages.
+struct IndexLimits {
+  std::size_t column = 0;                ///< CSV column of the index
+  std::string_view noun = "index";       ///< "index 0.01 does not increase", "time 0.1 s ..."
+  std::string_view unit;                 ///< printed after index values in messages ("s"; "": none)
+  std::string_view record = "a record";  ///< "1 data row(s); a wind needs at least 2"
+  double dt_s = 1;                       ///< grid interval h, s (for max_samples)
+  double max_gap_s = kNoLimit;           ///< largest time between consecutive rows, s
+  double max_samples = kNoLimit;         ///< (time - first time) / h must stay below this
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+};
+
+/// The row-by-row checks of a record's index column, shared by wind and flight-data files: the
+/// index strictly increases, so does the time t it converts to, consecutive times are at most
+/// max_gap_s apart, the record spans fewer than max_samples steps of h; finish(): at least 2 rows.
+/// Each failure is an InputError naming the file, line and column (CsvReader::fail).
+class IndexCheck {
+ public:
+  IndexCheck(const CsvReader& csv, IndexLimits limits);
+  /// Checks the row csv.next() last returned: its index value and its time t_s.
+  void add(double index, double t_s);
+  /// InputError "PATH: N data row(s); RECORD needs at least 2" for fewer than 2 rows.
+  void finish() const;
+  std::size_t rows() const { return rows_; }
+  const IndexLimits& limits() const { return limits_; }
+
+ private:
+  const CsvReader& csv_;
+  IndexLimits limits_;
+  std::size_t rows_ = 0;
+  double previous_index_ = 0, first_t_ = 0, previous_t_ = 0;
+};
+
+/// A value column read by read_resampled(): output = value * scale (+ offset, added only when
+/// nonzero, so a -0 in the file stays -0).
+struct ResampledColumn {
+  std::size_t column = 0;
+  double scale = 1;
+  double offset = 0;
+};
+
+/// What read_resampled() reads: t = index * index_to_s + time_offset_s, checked by IndexCheck,
+/// and the value columns, converted, resampled onto t_j = origin + j h (h = index.dt_s).
+struct ResampleSpec {
+  IndexLimits index;
+  double index_to_s = 1;
+  double time_offset_s = 0;
+  std::vector<ResampledColumn> values;
+  std::optional<double> origin_s;  ///< grid origin; none: the first row's time
+};
+
+/// InputError "PATH: the sample interval h = ..." / "PATH: the gap limit ..." unless both are
+/// finite and > 0 (checked before a file is read).
+void require_grid_options(const std::string& path, double dt_s, double max_gap_s);
+
+/// Streams the rest of the file through IndexCheck into a UniformResampler (channels in the order
+/// of spec.values): the column-reading step of wind and flight-data files.
+UniformResampler read_resampled(CsvReader& csv, const ResampleSpec& spec);
 
 /// Parses a whole string as a finite double (from_chars syntax, optional leading '+', surrounding
 /// spaces allowed). nullopt otherwise.
