@@ -192,14 +192,7 @@ double best_seconds(int repeats, F&& f) {
 }
 
 std::string dispatch_level() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq")) {
-    return "x86-64-v4 (AVX-512)";
-  }
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
-    return "x86-64-v3 (AVX2+FMA)";
-  return "x86-64 (SSE2)";
+  return to_string(resolve_instruction_set(InstructionSet::automatic, "engine_bench"));
 }
 
 std::string cpu_model() {

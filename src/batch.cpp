@@ -741,23 +741,11 @@ __attribute__((flatten)) bool run_group_baseline(const Shared& sh, const Group& 
   return Kernel<2>::process_group(sh, g, sc, bad_lane, bad_k);
 }
 
-bool cpu_has(BatchKernel kernel) {
-  __builtin_cpu_init();
-  switch (kernel) {
-    case BatchKernel::x86_64_v4:
-      return __builtin_cpu_supports("x86-64-v4");
-    case BatchKernel::x86_64_v3:
-      return __builtin_cpu_supports("x86-64-v3");
-    default:
-      return true;
-  }
-}
-
-int kernel_width(BatchKernel kernel) {
-  switch (kernel) {
-    case BatchKernel::x86_64_v4:
+int kernel_width(InstructionSet isa) {
+  switch (isa) {
+    case InstructionSet::x86_64_v4:
       return 8;
-    case BatchKernel::x86_64_v3:
+    case InstructionSet::x86_64_v3:
       return 4;
     default:
       return 2;
@@ -765,20 +753,6 @@ int kernel_width(BatchKernel kernel) {
 }
 
 }  // namespace
-
-const char* to_string(BatchKernel kernel) {
-  switch (kernel) {
-    case BatchKernel::automatic:
-      return "automatic";
-    case BatchKernel::x86_64_v4:
-      return "x86-64-v4 (AVX-512, 8 records per vector)";
-    case BatchKernel::x86_64_v3:
-      return "x86-64-v3 (AVX2+FMA, 4 records per vector)";
-    case BatchKernel::baseline:
-      return "x86-64 (SSE2, 2 records per vector)";
-  }
-  return "?";
-}
 
 std::span<const double> BatchSeries::at(std::size_t record, std::size_t model,
                                         std::size_t station) const {
@@ -829,16 +803,7 @@ BatchEngine::BatchEngine(std::vector<DiscreteModel> models, std::vector<double> 
   }
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   threads_ = options.threads == 0 ? hw : options.threads;
-  if (options.kernel == BatchKernel::automatic) {
-    kernel_ = cpu_has(BatchKernel::x86_64_v4)   ? BatchKernel::x86_64_v4
-              : cpu_has(BatchKernel::x86_64_v3) ? BatchKernel::x86_64_v3
-                                                : BatchKernel::baseline;
-  } else if (!cpu_has(options.kernel)) {
-    throw InputError(
-        fmt::format("batch engine: this CPU cannot run the {} kernel", to_string(options.kernel)));
-  } else {
-    kernel_ = options.kernel;
-  }
+  kernel_ = resolve_instruction_set(options.kernel, "batch engine");
 }
 
 void BatchEngine::run(std::span<const std::span<const double>> winds, double* series_out,
@@ -888,9 +853,9 @@ void BatchEngine::run(std::span<const std::span<const double>> winds, double* se
   sh.piece_stations = piece_stations.data();
 
   const int W = kernel_width(kernel_);
-  auto* run_group = kernel_ == BatchKernel::x86_64_v4   ? &run_group_v4
-                    : kernel_ == BatchKernel::x86_64_v3 ? &run_group_v3
-                                                        : &run_group_baseline;
+  auto* run_group = kernel_ == InstructionSet::x86_64_v4   ? &run_group_v4
+                    : kernel_ == InstructionSet::x86_64_v3 ? &run_group_v3
+                                                           : &run_group_baseline;
   const std::size_t groups = (R + W - 1) / W;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};

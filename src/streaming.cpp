@@ -215,8 +215,9 @@ step_one(const StepData& s, double u) {
 }  // namespace
 
 StreamingEngine::StreamingEngine(std::vector<DiscreteModel> models, std::vector<double> stations_ft,
-                                 Alignment alignment)
+                                 Alignment alignment, InstructionSet isa)
     : alignment_(alignment), stations_ft_(std::move(stations_ft)) {
+  const InstructionSet chosen = resolve_instruction_set(isa, "streaming engine");
   if (models.empty()) throw InputError("streaming engine: no model given");
   if (stations_ft_.empty()) throw InputError("streaming engine: no station given");
   for (double d : stations_ft_) {
@@ -307,23 +308,23 @@ StreamingEngine::StreamingEngine(std::vector<DiscreteModel> models, std::vector<
       fast_lanes_[load_groups * 8 + o] = static_cast<long long>(2 * (o / S) + 1);  // y_per_ft
       fast_block_[FastLayout::d + o] = stations_ft_[o % S];
     }
-    __builtin_cpu_init();
-    fast_kernel_ = __builtin_cpu_supports("x86-64-v4")   ? &fast_step_v4
-                   : __builtin_cpu_supports("x86-64-v3") ? &fast_step_v3
-                                                         : &fast_step_baseline;
+    kernel_ = chosen;
+    fast_kernel_ = kernel_ == InstructionSet::x86_64_v4   ? &fast_step_v4
+                   : kernel_ == InstructionSet::x86_64_v3 ? &fast_step_v3
+                                                          : &fast_step_baseline;
   }
 }
 
 StreamingEngine StreamingEngine::for_condition(const FlightPoint& point,
                                                const std::vector<ModelSpec>& specs,
                                                std::vector<double> stations_ft, double dt_s,
-                                               Alignment alignment) {
+                                               Alignment alignment, InstructionSet isa) {
   std::vector<DiscreteModel> models;
   models.reserve(specs.size());
   for (const ModelSpec& spec : specs) {
     models.push_back(discretize(model_transfer_function(point, spec), spec, dt_s));
   }
-  return StreamingEngine(std::move(models), std::move(stations_ft), alignment);
+  return StreamingEngine(std::move(models), std::move(stations_ft), alignment, isa);
 }
 
 void StreamingEngine::step(double u, bool finishing) noexcept {

@@ -68,32 +68,19 @@ const std::vector<double> kStations = {65.21, 0.0, -52.89, 12.5};
 
 // Every kernel this CPU can run (the AVX-512, AVX2 and SSE2 instantiations of one source) must give
 // the plain simulation's numbers; a kernel the CPU lacks is skipped, never silently replaced.
-class BatchKernels : public ::testing::TestWithParam<BatchKernel> {
+class BatchKernels : public ::testing::TestWithParam<InstructionSet> {
  protected:
-  BatchOptions options(unsigned threads = 2) const {
-    __builtin_cpu_init();
-    const BatchKernel k = GetParam();
-    if ((k == BatchKernel::x86_64_v4 && !__builtin_cpu_supports("x86-64-v4")) ||
-        (k == BatchKernel::x86_64_v3 && !__builtin_cpu_supports("x86-64-v3"))) {
-      return {threads, BatchKernel::automatic};
-    }
-    return {threads, k};
-  }
-  bool runnable() const {
-    __builtin_cpu_init();
-    const BatchKernel k = GetParam();
-    return !((k == BatchKernel::x86_64_v4 && !__builtin_cpu_supports("x86-64-v4")) ||
-             (k == BatchKernel::x86_64_v3 && !__builtin_cpu_supports("x86-64-v3")));
-  }
+  BatchOptions options(unsigned threads = 2) const { return {threads, GetParam()}; }
+  bool runnable() const { return cpu_supports(GetParam()); }
 };
 INSTANTIATE_TEST_SUITE_P(EveryInstructionSet, BatchKernels,
-                         ::testing::Values(BatchKernel::x86_64_v4, BatchKernel::x86_64_v3,
-                                           BatchKernel::baseline),
+                         ::testing::Values(InstructionSet::x86_64_v4, InstructionSet::x86_64_v3,
+                                           InstructionSet::baseline),
                          [](const auto& info) {
                            switch (info.param) {
-                             case BatchKernel::x86_64_v4:
+                             case InstructionSet::x86_64_v4:
                                return std::string("AVX512");
-                             case BatchKernel::x86_64_v3:
+                             case InstructionSet::x86_64_v3:
                                return std::string("AVX2");
                              default:
                                return std::string("SSE2");
@@ -226,19 +213,18 @@ TEST_P(BatchKernels, LargeSeriesWithStreamingStoresEqualSimulateAtAnyAlignment) 
 }
 
 TEST(BatchEngine, KernelTheCpuLacksIsAnInputErrorAndAutomaticPicksTheWidest) {
-  __builtin_cpu_init();
   const BatchEngine automatic(family(), kStations);
-  if (__builtin_cpu_supports("x86-64-v4")) {
-    EXPECT_EQ(automatic.kernel(), BatchKernel::x86_64_v4);
-  } else if (__builtin_cpu_supports("x86-64-v3")) {
-    EXPECT_EQ(automatic.kernel(), BatchKernel::x86_64_v3);
-    EXPECT_THROW(BatchEngine(family(), kStations, {1, BatchKernel::x86_64_v4}), InputError);
+  if (cpu_supports(InstructionSet::x86_64_v4)) {
+    EXPECT_EQ(automatic.kernel(), InstructionSet::x86_64_v4);
+  } else if (cpu_supports(InstructionSet::x86_64_v3)) {
+    EXPECT_EQ(automatic.kernel(), InstructionSet::x86_64_v3);
+    EXPECT_THROW(BatchEngine(family(), kStations, {1, InstructionSet::x86_64_v4}), InputError);
   } else {
-    EXPECT_EQ(automatic.kernel(), BatchKernel::baseline);
-    EXPECT_THROW(BatchEngine(family(), kStations, {1, BatchKernel::x86_64_v3}), InputError);
+    EXPECT_EQ(automatic.kernel(), InstructionSet::baseline);
+    EXPECT_THROW(BatchEngine(family(), kStations, {1, InstructionSet::x86_64_v3}), InputError);
   }
-  EXPECT_EQ(BatchEngine(family(), kStations, {1, BatchKernel::baseline}).kernel(),
-            BatchKernel::baseline);
+  EXPECT_EQ(BatchEngine(family(), kStations, {1, InstructionSet::baseline}).kernel(),
+            InstructionSet::baseline);
 }
 
 TEST(BatchEngine, OneStationAndOneThreadGiveTheSameNumbers) {

@@ -87,20 +87,22 @@ TEST(StreamingEngine, ModelsTwoAndThreeAnticipateOneSampleOffTheCg) {
 
 // After pushing sample n, model m's loads are simulate()'s at sample n - L_m; finish() delivers
 // the last sample (the hold past the end that simulate() uses).
-void expect_stream_equals_simulate(StreamingEngine::Alignment alignment) {
-  const auto specs = family_specs();
+void expect_stream_equals_simulate(StreamingEngine::Alignment alignment,
+                                   InstructionSet isa = InstructionSet::automatic,
+                                   const std::vector<ModelSpec>& specs = family_specs(),
+                                   const std::vector<double>& stations = kStations) {
   const auto models = discretized(specs);
   const auto wind = turbulence(3000, 7);
-  StreamingEngine e(models, kStations, alignment);
+  StreamingEngine e(models, stations, alignment, isa);
   std::vector<std::vector<std::vector<double>>> expected;
-  for (const auto& m : models) expected.push_back(simulate(m, wind, kStations));
+  for (const auto& m : models) expected.push_back(simulate(m, wind, stations));
   auto check = [&](const char* when) {
     for (std::size_t m = 0; m < models.size(); ++m) {
       const std::int64_t k = e.sample_index(m);
-      for (std::size_t s = 0; s < kStations.size(); ++s) {
+      for (std::size_t s = 0; s < stations.size(); ++s) {
         // Sample -1: an anticipating model's answer to u[0] at t = -h, b_0(d) u[0]
         // (simulation.hpp).
-        const double b0 = models[m].b_cg[0] + kStations[s] * models[m].b_per_ft[0];
+        const double b0 = models[m].b_cg[0] + stations[s] * models[m].b_per_ft[0];
         const double want = k < 0 ? b0 * wind[0] : expected[m][s][static_cast<std::size_t>(k)];
         ASSERT_NEAR(e.load_g(m, s), want, kTol) << when << " model " << m << " sample " << k;
       }
@@ -127,6 +129,36 @@ TEST(StreamingEngine, CommonAlignmentEqualsSimulateOneSampleLate) {
 
 TEST(StreamingEngine, EarliestAlignmentEqualsSimulateAtEachModelsLatency) {
   expect_stream_equals_simulate(StreamingEngine::Alignment::earliest);
+}
+
+// The fast kernel (up to 4 models of order <= 3, up to 32 loads) is compiled for AVX-512, AVX2 and
+// SSE2; each one this CPU runs must equal simulate(). A kernel the CPU lacks is skipped.
+TEST(StreamingEngine, FastKernelOfEveryInstructionSetEqualsSimulate) {
+  for (const InstructionSet isa :
+       {InstructionSet::x86_64_v4, InstructionSet::x86_64_v3, InstructionSet::baseline}) {
+    if (!cpu_supports(isa)) continue;
+    SCOPED_TRACE(to_string(isa));
+    const StreamingEngine e(discretized(family_specs()), kStations,
+                            StreamingEngine::Alignment::common, isa);
+    EXPECT_EQ(e.kernel(), isa);
+    expect_stream_equals_simulate(StreamingEngine::Alignment::common, isa);
+    expect_stream_equals_simulate(StreamingEngine::Alignment::earliest, isa);
+  }
+}
+
+// Beyond the fast kernel's sizes the general path serves: 6 models (12 recursions, two vectors),
+// and 4 models at 9 stations (36 loads).
+TEST(StreamingEngine, GeneralPathEqualsSimulate) {
+  std::vector<ModelSpec> six = family_specs();
+  six.push_back(ModelSpec::make(4, 0.5));
+  six.push_back(ModelSpec::make(4, 200.0));
+  EXPECT_EQ(StreamingEngine(discretized(six), kStations).kernel(), InstructionSet::automatic);
+  expect_stream_equals_simulate(StreamingEngine::Alignment::common, InstructionSet::automatic, six);
+  std::vector<double> nine;
+  for (int i = 0; i < 9; ++i) nine.push_back(-52.89 + 14.7625 * i);
+  EXPECT_EQ(StreamingEngine(discretized(family_specs()), nine).kernel(), InstructionSet::automatic);
+  expect_stream_equals_simulate(StreamingEngine::Alignment::earliest, InstructionSet::automatic,
+                                family_specs(), nine);
 }
 
 TEST(StreamingEngine, WithoutAnticipationLoadsAreImmediate) {

@@ -40,23 +40,15 @@
 #include <span>
 #include <vector>
 
+#include "gustload/simd.hpp"
 #include "gustload/triangle_hold.hpp"
 
 namespace gustload {
 
-/// Instruction set of the batch kernel. automatic picks the widest this CPU runs; the others
-/// force one (InputError if the CPU lacks it): for tests of every kernel and for benchmarks.
-enum class BatchKernel {
-  automatic,
-  x86_64_v4,  ///< AVX-512: 8 records per vector
-  x86_64_v3,  ///< AVX2 + FMA: 4 records per vector
-  baseline,   ///< SSE2 (every x86-64): 2 records per vector
-};
-const char* to_string(BatchKernel kernel);
-
 struct BatchOptions {
   unsigned threads = 0;  ///< worker threads; 0: std::thread::hardware_concurrency()
-  BatchKernel kernel = BatchKernel::automatic;
+  /// Kernel: 8, 4 or 2 records per vector (simd.hpp); InputError if the CPU lacks it.
+  InstructionSet kernel = InstructionSet::automatic;
 };
 
 /// Per record, model and station: extremes and rms of dn [g] over the record's samples.
@@ -98,7 +90,7 @@ class BatchEngine {
   const std::vector<double>& stations_ft() const { return stations_ft_; }
   double dt_s() const { return models_.front().dt_s; }
   unsigned threads() const { return threads_; }
-  BatchKernel kernel() const { return kernel_; }  ///< never automatic: the one chosen
+  InstructionSet kernel() const { return kernel_; }  ///< never automatic: the one chosen
 
   /// Every load series. InputError for an empty record or a non-finite sample (naming the record
   /// and sample).
@@ -126,7 +118,7 @@ class BatchEngine {
   std::vector<double> stations_ft_;
   std::vector<double> packed_;  // per model: order, a[1..n], b_cg[0..n+1], b_per_ft[0..n+1]
   unsigned threads_ = 1;
-  BatchKernel kernel_ = BatchKernel::baseline;
+  InstructionSet kernel_ = InstructionSet::baseline;
 };
 
 }  // namespace gustload

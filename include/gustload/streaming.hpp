@@ -33,6 +33,7 @@
 
 #include "gustload/aircraft.hpp"
 #include "gustload/coefficients.hpp"
+#include "gustload/simd.hpp"
 #include "gustload/triangle_hold.hpp"
 
 namespace gustload {
@@ -42,14 +43,17 @@ class StreamingEngine {
   enum class Alignment { common, earliest };
 
   /// Models share one sample interval (InputError otherwise), orders up to 8; stations finite.
+  /// isa: the fast kernel's instruction set (simd.hpp; InputError if the CPU lacks it).
   StreamingEngine(std::vector<DiscreteModel> models, std::vector<double> stations_ft,
-                  Alignment alignment = Alignment::common);
+                  Alignment alignment = Alignment::common,
+                  InstructionSet isa = InstructionSet::automatic);
 
   /// Discretizes each spec at h for one flight condition (model_transfer_function + discretize).
   static StreamingEngine for_condition(const FlightPoint& point,
                                        const std::vector<ModelSpec>& specs,
                                        std::vector<double> stations_ft, double dt_s,
-                                       Alignment alignment = Alignment::common);
+                                       Alignment alignment = Alignment::common,
+                                       InstructionSet isa = InstructionSet::automatic);
 
   /// Pushes one wind sample w_g [ft/s]. false (state unchanged) for a non-finite sample or after
   /// finish() (reset() first). No allocation, lock or I/O.
@@ -92,6 +96,9 @@ class StreamingEngine {
   double dt_s() const noexcept { return dt_s_; }
   std::uint64_t samples_pushed() const noexcept { return pushed_; }
   Alignment alignment() const noexcept { return alignment_; }
+  /// The fast kernel's instruction set; automatic when the general path serves these models
+  /// (more than 4 models, order above 3 or more than 32 loads).
+  InstructionSet kernel() const noexcept { return kernel_; }
 
  private:
   void step(double u, bool finishing) noexcept;
@@ -119,6 +126,7 @@ class StreamingEngine {
   using FastKernel = void (*)(double* block, const long long* lanes, double* loads, int groups,
                               double u);
   FastKernel fast_kernel_ = nullptr;
+  InstructionSet kernel_ = InstructionSet::automatic;
   std::vector<double> fast_block_;
   std::vector<long long> fast_lanes_;  // y_cg lanes, then y_per_ft lanes: groups x 8 each
   int fast_groups_ = 0;
