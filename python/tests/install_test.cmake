@@ -10,6 +10,7 @@ execute_process(
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${SITE} PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c
           "import gustload, sys; f = gustload.__file__; assert f.startswith(sys.argv[1]), f; print('installed gustload', gustload.__version__, 'at', f, '-', len(gustload.conditions()), 'conditions')"
           ${SITE}
+  WORKING_DIRECTORY ${PREFIX}  # not the build tree: python -c puts the working directory on sys.path
   RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "importing the installed gustload failed (${code})")
