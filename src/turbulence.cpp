@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <future>
+#include <list>
+#include <memory>
+#include <mutex>
 #include <unsupported/Eigen/FFT>
 #include <vector>
 
@@ -103,21 +107,15 @@ double sampled_psd(const TurbulenceSpec& s, double V, double h, double f_hz) {
   return 2 * h * sum;
 }
 
-std::vector<double> generate_turbulence(const TurbulenceSpec& s, double V, double h, std::size_t n,
-                                        std::uint64_t seed) {
-  check_flight(V, h);
-  if (n == 0) return {};
-  constexpr std::size_t kMaxEmbedding = std::size_t{1} << 28;
-  const double span_samples = std::ceil(kCorrelationSpanScales * s.scale_ft / (V * h));
-  if (!(span_samples < static_cast<double>(kMaxEmbedding)) || n > kMaxEmbedding / 2) {
-    throw InputError(fmt::format(
-        "turbulence: {} samples at h = {} s with L_w = {} ft at {} ft/s is too large to generate "
-        "(at most {} samples and {} samples per correlation span)",
-        n, h, s.scale_ft, V, kMaxEmbedding / 2, kMaxEmbedding / 2));
-  }
+namespace {
+
+constexpr std::size_t kMaxEmbedding = std::size_t{1} << 28;
+
+// The circulant embedding's amplitudes sqrt(max(lambda_j, 0) / M), j < M: all of the generator
+// that does not depend on the seed. Starts at size M and doubles it until lambda >= 0.
+std::vector<double> embedding_amplitudes(const TurbulenceSpec& s, double V, double h,
+                                         std::size_t M) {
   // Circulant embedding: c_j = R(min(j, M - j) h V), eigenvalues lambda = DFT(c) must be >= 0.
-  std::size_t M = next_power_of_two(
-      std::max<std::size_t>({2 * (n - 1), 2 * static_cast<std::size_t>(span_samples), 16}));
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> c, lambda;
   for (;;) {
@@ -137,15 +135,119 @@ std::vector<double> generate_turbulence(const TurbulenceSpec& s, double V, doubl
     if (min_l >= -1e-9 * max_l || M >= kMaxEmbedding) break;
     M *= 2;
   }
+  std::vector<double> amplitude(M);
+  const double inv_m = 1.0 / static_cast<double>(M);
+  for (std::size_t j = 0; j < M; ++j)
+    amplitude[j] = std::sqrt(std::max(lambda[j].real(), 0.0) * inv_m);
+  return amplitude;
+}
+
+// The amplitudes cost the autocorrelation (Bessel K for von Karman) at M/2 + 1 lags and an FFT:
+// ~0.1 s for a 30,000-sample record, against ~0.01 s for the seed's draws and FFT. A batch of
+// realizations with one spec and many seeds reuses them: the last few are kept (most recently used
+// first) under a mutex. An entry being computed is a shared_future, so concurrent requests for it
+// wait for the one computation instead of repeating it.
+struct EmbeddingKey {
+  TurbulenceForm form;
+  double sigma_ftps, scale_ft, V, h;
+  std::size_t initial_size;
+  bool operator==(const EmbeddingKey&) const = default;
+};
+using Amplitudes = std::shared_ptr<const std::vector<double>>;
+
+// Entries above 2^22 frequencies (32 MiB) are not kept: the cache holds at most capacity x 32 MiB.
+constexpr std::size_t kMaxCachedEmbedding = std::size_t{1} << 22;
+
+struct EmbeddingCache {
+  std::mutex mutex;
+  std::size_t capacity = kTurbulenceCacheCapacity;
+  std::list<std::pair<EmbeddingKey, std::shared_future<Amplitudes>>> entries;
+  std::size_t hits = 0, misses = 0;
+};
+
+EmbeddingCache& embedding_cache() {
+  static EmbeddingCache cache;
+  return cache;
+}
+
+Amplitudes cached_amplitudes(const TurbulenceSpec& s, double V, double h, std::size_t M) {
+  const auto compute = [&] {
+    return std::make_shared<const std::vector<double>>(embedding_amplitudes(s, V, h, M));
+  };
+  const EmbeddingKey key{s.form, s.sigma_ftps, s.scale_ft, V, h, M};
+  EmbeddingCache& cache = embedding_cache();
+  std::promise<Amplitudes> promise;
+  {
+    std::unique_lock lock(cache.mutex);
+    for (auto it = cache.entries.begin(); it != cache.entries.end(); ++it) {
+      if (it->first == key) {
+        cache.entries.splice(cache.entries.begin(), cache.entries, it);
+        ++cache.hits;
+        const std::shared_future<Amplitudes> ready = it->second;
+        lock.unlock();
+        return ready.get();
+      }
+    }
+    ++cache.misses;
+    if (cache.capacity == 0 || M > kMaxCachedEmbedding) {
+      lock.unlock();
+      return compute();
+    }
+    cache.entries.emplace_front(key, promise.get_future().share());
+    while (cache.entries.size() > cache.capacity) cache.entries.pop_back();
+  }
+  try {
+    Amplitudes amplitudes = compute();
+    promise.set_value(amplitudes);
+    return amplitudes;
+  } catch (...) {
+    promise.set_exception(std::current_exception());  // for the requests already waiting
+    const std::lock_guard lock(cache.mutex);
+    cache.entries.remove_if([&](const auto& entry) { return entry.first == key; });
+    throw;
+  }
+}
+
+}  // namespace
+
+TurbulenceCacheStats turbulence_cache_stats() {
+  EmbeddingCache& cache = embedding_cache();
+  const std::lock_guard lock(cache.mutex);
+  return {cache.hits, cache.misses, cache.entries.size(), cache.capacity};
+}
+
+void reset_turbulence_cache(std::size_t capacity) {
+  EmbeddingCache& cache = embedding_cache();
+  const std::lock_guard lock(cache.mutex);
+  cache.entries.clear();
+  cache.capacity = capacity;
+  cache.hits = cache.misses = 0;
+}
+
+std::vector<double> generate_turbulence(const TurbulenceSpec& s, double V, double h, std::size_t n,
+                                        std::uint64_t seed) {
+  check_flight(V, h);
+  if (n == 0) return {};
+  const double span_samples = std::ceil(kCorrelationSpanScales * s.scale_ft / (V * h));
+  if (!(span_samples < static_cast<double>(kMaxEmbedding)) || n > kMaxEmbedding / 2) {
+    throw InputError(fmt::format(
+        "turbulence: {} samples at h = {} s with L_w = {} ft at {} ft/s is too large to generate "
+        "(at most {} samples and {} samples per correlation span)",
+        n, h, s.scale_ft, V, kMaxEmbedding / 2, kMaxEmbedding / 2));
+  }
+  const std::size_t initial_size = next_power_of_two(
+      std::max<std::size_t>({2 * (n - 1), 2 * static_cast<std::size_t>(span_samples), 16}));
+  const Amplitudes amplitudes = cached_amplitudes(s, V, h, initial_size);
+  const std::vector<double>& a = *amplitudes;
+  const std::size_t M = a.size();
   NormalGenerator normal(seed);
   std::vector<std::complex<double>> xi(M), X;
-  const double inv_m = 1.0 / static_cast<double>(M);
   for (std::size_t j = 0; j < M; ++j) {
-    const double a = std::sqrt(std::max(lambda[j].real(), 0.0) * inv_m);
     const double z1 = normal();
     const double z2 = normal();
-    xi[j] = {a * z1, a * z2};
+    xi[j] = {a[j] * z1, a[j] * z2};
   }
+  Eigen::FFT<double> fft;
   fft.fwd(X, xi);
   std::vector<double> w(n);
   for (std::size_t k = 0; k < n; ++k) w[k] = X[k].real();

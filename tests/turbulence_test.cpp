@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iterator>
 #include <numeric>
+#include <thread>
 #include <vector>
 
 #include "gustload/errors.hpp"
@@ -182,6 +184,109 @@ TEST(TurbulenceGeneration, IsReproducibleForASeedAndDiffersAcrossSeeds) {
   const auto c = generate_turbulence(s, 800, 0.02, 1000, 6);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// The spectrum cache of generate_turbulence may change the speed only: every expected sample below
+// is the uncached generator's (capacity 0), compared exactly.
+TEST(TurbulenceCache, ASeedGivesTheSameSamplesWithAndWithoutTheCache) {
+  const auto s = TurbulenceSpec::make(TurbulenceForm::von_karman, 6.0, 1750.0);
+  reset_turbulence_cache(0);
+  const auto uncached = generate_turbulence(s, 771, 0.02, 3000, 11);
+  const auto uncached_other_seed = generate_turbulence(s, 771, 0.02, 3000, 12);
+  EXPECT_EQ(turbulence_cache_stats().entries, 0u);
+  reset_turbulence_cache();
+  const auto first = generate_turbulence(s, 771, 0.02, 3000, 11);   // computes the spectrum
+  const auto second = generate_turbulence(s, 771, 0.02, 3000, 11);  // reuses it
+  const auto other_seed = generate_turbulence(s, 771, 0.02, 3000, 12);
+  const auto stats = turbulence_cache_stats();
+  EXPECT_EQ(stats.misses, 1u);
+  EXPECT_EQ(stats.hits, 2u);
+  EXPECT_EQ(stats.entries, 1u);
+  EXPECT_EQ(first, uncached);
+  EXPECT_EQ(second, uncached);
+  EXPECT_EQ(other_seed, uncached_other_seed);
+  EXPECT_NE(other_seed, first);
+  reset_turbulence_cache();
+}
+
+TEST(TurbulenceCache, ASpectrumIsReusedOnlyForTheSameParameters) {
+  const auto base = TurbulenceSpec::make(TurbulenceForm::von_karman, 6.0, 1750.0);
+  struct Variant {
+    const char* name;
+    TurbulenceSpec spec;
+    double V, h;
+    std::size_t n;
+  };
+  const Variant variants[] = {
+      {"base", base, 771, 0.02, 2000},
+      {"Dryden", TurbulenceSpec::make(TurbulenceForm::dryden, 6.0, 1750.0), 771, 0.02, 2000},
+      {"sigma", TurbulenceSpec::make(TurbulenceForm::von_karman, 3.0, 1750.0), 771, 0.02, 2000},
+      {"scale", TurbulenceSpec::make(TurbulenceForm::von_karman, 6.0, 2500.0), 771, 0.02, 2000},
+      {"airspeed", base, 705.26, 0.02, 2000},
+      {"h", base, 771, 0.025, 2000},
+      {"n (a larger embedding)", base, 771, 0.02, 9000},
+  };
+  std::vector<std::vector<double>> uncached;
+  reset_turbulence_cache(0);
+  for (const auto& v : variants) uncached.push_back(generate_turbulence(v.spec, v.V, v.h, v.n, 3));
+  reset_turbulence_cache(std::size(variants));
+  for (int pass = 0; pass < 2; ++pass) {  // pass 1 reads every spectrum back from the cache
+    for (std::size_t i = 0; i < std::size(variants); ++i) {
+      const auto& v = variants[i];
+      EXPECT_EQ(generate_turbulence(v.spec, v.V, v.h, v.n, 3), uncached[i]) << v.name;
+      if (i > 0) {
+        EXPECT_NE(uncached[i], uncached[0]) << v.name;
+      }
+    }
+  }
+  EXPECT_EQ(turbulence_cache_stats().misses, std::size(variants));
+  EXPECT_EQ(turbulence_cache_stats().hits, std::size(variants));
+  // The field is linear in sigma: halving sigma halves every sample (to round-off).
+  for (std::size_t k = 0; k < 2000; k += 97)
+    EXPECT_NEAR(uncached[2][k], 0.5 * uncached[0][k], 1e-12);
+  reset_turbulence_cache();
+}
+
+TEST(TurbulenceCache, KeepsOnlyTheMostRecentlyUsedSpectra) {
+  const auto spec = [](double sigma) {
+    return TurbulenceSpec::make(TurbulenceForm::dryden, sigma, 1750.0);
+  };
+  const auto draw = [&](double sigma) { generate_turbulence(spec(sigma), 800, 0.02, 500, 1); };
+  reset_turbulence_cache(2);
+  draw(1);  // miss: {1}
+  draw(2);  // miss: {2, 1}
+  draw(1);  // hit:  {1, 2}
+  draw(3);  // miss: {3, 1}, 2 dropped as least recently used
+  EXPECT_EQ(turbulence_cache_stats().entries, 2u);
+  draw(1);  // hit
+  draw(2);  // miss again
+  const auto stats = turbulence_cache_stats();
+  EXPECT_EQ(stats.misses, 4u);
+  EXPECT_EQ(stats.hits, 2u);
+  EXPECT_EQ(stats.entries, 2u);
+  EXPECT_EQ(stats.capacity, 2u);
+  reset_turbulence_cache();
+}
+
+TEST(TurbulenceCache, ConcurrentCallsShareOneComputationAndMatchTheSerialSamples) {
+  const auto s = TurbulenceSpec::make(TurbulenceForm::von_karman, 6.0, 1750.0);
+  constexpr std::size_t kThreads = 4;
+  std::vector<std::vector<double>> serial(kThreads), parallel(kThreads);
+  reset_turbulence_cache(0);
+  for (std::size_t i = 0; i < kThreads; ++i) serial[i] = generate_turbulence(s, 771, 0.02, 4000, i);
+  reset_turbulence_cache();
+  {
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < kThreads; ++i) {
+      threads.emplace_back([&, i] { parallel[i] = generate_turbulence(s, 771, 0.02, 4000, i); });
+    }
+    for (auto& t : threads) t.join();
+  }
+  for (std::size_t i = 0; i < kThreads; ++i) EXPECT_EQ(parallel[i], serial[i]) << "seed " << i;
+  // The first caller computes; the others find its entry (ready or still being computed).
+  EXPECT_EQ(turbulence_cache_stats().misses, 1u);
+  EXPECT_EQ(turbulence_cache_stats().hits, kThreads - 1);
+  reset_turbulence_cache();
 }
 
 TEST(TurbulenceSpec, RejectsBadParameters) {
