@@ -470,11 +470,11 @@ std::string report_command(const Context& ctx, const StudyOptions& study,
 
 }  // namespace
 
-void write_study_report(Context& ctx, const StudyOptions& study, const std::string& out_path) {
-  const FlightOptions no_flight;
-  const ReportStudy rs = compute_report_study(ctx, study, no_flight, true, true);
-  const std::string command = report_command(ctx, study, no_flight, true, true, out_path);
-  write_output(out_path, render_html(report_data(rs, command)));
+void write_study_report(Context& ctx, const StudyOptions& study, const ReportStudy& computed,
+                        const std::string& out_path) {
+  GUSTLOAD_ASSERT(!computed.problem, "write_study_report: a study without flight data");
+  const std::string command = report_command(ctx, study, FlightOptions{}, true, true, out_path);
+  write_output(out_path, render_html(report_data(computed, command)));
 }
 
 void register_report_command(CLI::App& app, Context& ctx) {

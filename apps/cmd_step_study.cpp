@@ -47,7 +47,9 @@ void run_step_study(Context& ctx, const StepStudyArgs& args) {
   o.dt_s = 0.02;
   o.wind = "step:9.84@0.06";
   o.duration_s = 5.0;
-  const StudyResult r = run_study_from_options(ctx, o);
+  // One run serves the summary, the CSV and the report.
+  const ReportStudy computed = compute_report_study(ctx, o, FlightOptions{}, true, true);
+  const StudyResult& r = computed.study;
 
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -60,7 +62,7 @@ void run_step_study(Context& ctx, const StepStudyArgs& args) {
   std::string html_path;
   if (!args.no_report) {
     html_path = (fs::path(args.out_dir) / "step-study.html").string();
-    write_study_report(ctx, o, html_path);
+    write_study_report(ctx, o, computed, html_path);
   }
 
   const auto& coefficients = r.coefficients.front();

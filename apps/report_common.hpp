@@ -76,9 +76,11 @@ std::string station_slug(const std::string& name, double d_ft);
 /// Shortest decimal that reads back as the same double ("20", "0.06", "65.21").
 std::string shortest(double value);
 
-/// Writes the HTML report of a study (no flight data) to out_path atomically: what
-/// `gustload report <study options> --out out_path` writes. Used by `gustload step-study`.
-void write_study_report(Context& ctx, const StudyOptions& study, const std::string& out_path);
+/// Writes the HTML report of `computed`, compute_report_study(ctx, study, no flight, true, true),
+/// to out_path atomically: what `gustload report <study options> --out out_path` writes. Used by
+/// `gustload step-study`, which shows the same study in its summary (so it runs once).
+void write_study_report(Context& ctx, const StudyOptions& study, const ReportStudy& computed,
+                        const std::string& out_path);
 
 /// A word quoted for a POSIX shell only when it needs it.
 std::string shell_word(const std::string& word);
