@@ -1,6 +1,6 @@
 #include "gustload/batch.hpp"
 
-#include <emmintrin.h>  // _mm_stream_pd, _mm_sfence: SSE2, part of every x86-64
+#include <emmintrin.h>  // _mm_sfence (SSE2, every x86-64)
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -102,7 +102,6 @@ struct Scratch {
   std::vector<double> hist;  // models x 2 x H x W: y history carried between blocks
   std::vector<double> tc;    // W x K transposes for the series
   std::vector<double> tp;
-  std::vector<double> row;       // K: one station's loads before they are stored
   std::vector<StatState> st;     // W x models
   std::vector<DirectSums> sums;  // W x models
   void prepare(int models, int w) {
@@ -113,7 +112,6 @@ struct Scratch {
     hist.assign(static_cast<std::size_t>(models) * 2 * H * w, 0.0);
     tc.assign(static_cast<std::size_t>(w) * K, 0.0);
     tp.assign(tc.size(), 0.0);
-    row.assign(K, 0.0);
     st.assign(static_cast<std::size_t>(w) * models, StatState{});
     sums.assign(static_cast<std::size_t>(w) * models, DirectSums{});
   }
@@ -126,14 +124,6 @@ inline void set_up_line(StatState& s, int g, double c, double p, const Shared& s
 inline void set_lo_line(StatState& s, int g, double c, double p, const Shared& sh) {
   s.lo_c[g] = c, s.lo_p[g] = p;
   s.lo_at0[g] = c + sh.knot[g] * p, s.lo_at1[g] = c + sh.knot[g + 1] * p;
-}
-
-// Stores n loads to memory that is written once: non-temporal 16-byte stores where aligned.
-inline void stream_store(double* __restrict dst, const double* __restrict src, std::size_t n) {
-  std::size_t i = 0;
-  if ((reinterpret_cast<std::uintptr_t>(dst) & 15) != 0 && n > 0) dst[i] = src[i], ++i;
-  for (; i + 2 <= n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
-  if (i < n) dst[i] = src[i];
 }
 
 // The kernel for lane groups of W records, W = 8 (AVX-512), 4 (AVX2) or 2 (SSE2): one source,
@@ -574,6 +564,30 @@ struct Kernel {
     return false;
   }
 
+  // A non-temporal store of one vector (dst aligned to the vector): written once, so it goes to
+  // memory without first reading the line. Inline assembly because the intrinsics cannot be
+  // inlined through the kernel's target-neutral functions; each width is only expanded inside
+  // the function compiled for it (vmovntpd with a zmm or ymm register, SSE2 movntpd).
+  GUSTLOAD_KERNEL void store_nontemporal(double* dst, V v) {
+    if constexpr (W == 2) {
+      __asm__ volatile("movntpd %1, %0" : "=m"(*reinterpret_cast<V*>(dst)) : "x"(v));
+    } else {
+      __asm__ volatile("vmovntpd %1, %0" : "=m"(*reinterpret_cast<V*>(dst)) : "v"(v));
+    }
+  }
+
+  // dst[k] = c[k] + d p[k] for k < n with non-temporal stores where dst is vector-aligned.
+  GUSTLOAD_KERNEL void stream_loads(double* __restrict dst, const double* __restrict c,
+                                    const double* __restrict p, double d, std::size_t n) {
+    std::size_t k = 0;
+    for (; k < n && (reinterpret_cast<std::uintptr_t>(dst + k) % sizeof(V)) != 0; ++k) {
+      dst[k] = c[k] + d * p[k];
+    }
+    const V dv = splat(d);
+    for (; k + W <= n; k += W) store_nontemporal(dst + k, load(c + k) + dv * load(p + k));
+    for (; k < n; ++k) dst[k] = c[k] + d * p[k];
+  }
+
   // Every station's loads of one model over the block, into the records' series.
   GUSTLOAD_KERNEL void write_series(const double* c, const double* p, int kb, std::size_t k0,
                                     const Group& g, int model, Scratch& sc, const Shared& sh) {
@@ -591,7 +605,6 @@ struct Kernel {
     for (; t < kb; ++t) {
       for (int l = 0; l < W; ++l) tc[l * K + t] = c[t * W + l], tp[l * K + t] = p[t * W + l];
     }
-    double* row = sc.row.data();
     for (int l = 0; l < g.lanes; ++l) {
       const std::size_t rows = std::min<std::size_t>(kb, g.len[l] > k0 ? g.len[l] - k0 : 0);
       const double* __restrict tcl = tc + l * K;
@@ -600,8 +613,7 @@ struct Kernel {
         double* dst = g.series[l] + (static_cast<std::size_t>(model) * S + q) * g.len[l] + k0;
         const double d = sh.stations[q];
         if (sh.stream_stores) {
-          for (std::size_t k = 0; k < rows; ++k) row[k] = tcl[k] + d * tpl[k];
-          stream_store(dst, row, rows);
+          stream_loads(dst, tcl, tpl, d, rows);
         } else {
           for (std::size_t k = 0; k < rows; ++k) dst[k] = tcl[k] + d * tpl[k];
         }
@@ -690,8 +702,9 @@ struct Kernel {
         }
         if (g.series[0] != nullptr) write_series(c, p, kb, k0, g, m, sc, sh);
       }
-      // The last H input rows become the next block's history (K >= H, no overlap).
-      std::memcpy(u, u + kb * W, sizeof(double) * H * W);
+      // The last H input rows become the next block's history (they overlap the destination when
+      // a short final block has kb < H rows).
+      std::memmove(u, u + kb * W, sizeof(double) * H * W);
     }
     if (sh.stream_stores) _mm_sfence();  // the non-temporal stores are visible before we return
     if (want_stats) {
