@@ -83,10 +83,14 @@ struct StatState {
   double ccc, ccp, cpp;  // their compensations
 };
 
-// Direct state of one lane and model: sum of dn^2 per station (Neumaier).
-struct DirectSums {
-  double sum[kMaxDirect], comp[kMaxDirect];
-};
+// sum + comp += x, error-free (Knuth's TwoSum; branch-free, so the same in vector lanes).
+template <class T>
+inline void two_sum(T& sum, T& comp, T x) {
+  const T t = sum + x;
+  const T bp = t - sum;
+  comp += (sum - (t - bp)) + (x - bp);
+  sum = t;
+}
 
 inline void neumaier(double& sum, double& comp, double x) {
   const double t = sum + x;
@@ -102,8 +106,9 @@ struct Scratch {
   std::vector<double> hist;  // models x 2 x H x W: y history carried between blocks
   std::vector<double> tc;    // W x K transposes for the series
   std::vector<double> tp;
-  std::vector<StatState> st;     // W x models
-  std::vector<DirectSums> sums;  // W x models
+  std::vector<StatState> st;  // W x models
+  // Direct path: sum of dn^2 and its compensation, [model][station][lane] (kMaxDirect stations).
+  std::vector<double> dsum, dcomp;
   void prepare(int models, int w) {
     width = w;
     u.assign(static_cast<std::size_t>(H + K + 1) * w, 0.0);
@@ -113,7 +118,8 @@ struct Scratch {
     tc.assign(static_cast<std::size_t>(w) * K, 0.0);
     tp.assign(tc.size(), 0.0);
     st.assign(static_cast<std::size_t>(w) * models, StatState{});
-    sums.assign(static_cast<std::size_t>(w) * models, DirectSums{});
+    dsum.assign(static_cast<std::size_t>(models) * kMaxDirect * w, 0.0);
+    dcomp.assign(dsum.size(), 0.0);
   }
 };
 
@@ -272,8 +278,12 @@ struct Kernel {
     for (int i = 0; i <= N; ++i) a[i] = mv.a[i];
     V hc[NH], hp[NH];
     for (int i = 0; i < N; ++i) hc[i] = load(yc - (i + 1) * W), hp[i] = load(yp - (i + 1) * W);
-    V dv[S];
-    for (int q = 0; q < S; ++q) dv[q] = splat(d[q]), ss[q] = V{};
+    // Local copies: the caller's arrays are indexed at run time, so they live in memory, and an
+    // accumulator in memory would put a store-to-load round trip on every row.
+    V dv[S], sum[S], run_max[S], run_min[S];
+    for (int q = 0; q < S; ++q) {
+      dv[q] = splat(d[q]), sum[q] = V{}, run_max[q] = rmx[q], run_min[q] = rmn[q];
+    }
     for (int k0 = 0, b = 0; k0 < kb; k0 += kSub, ++b) {
       const int k_end = std::min(kb, k0 + kSub);
       V bmx[S], bmn[S];
@@ -288,18 +298,19 @@ struct Kernel {
           const V f = ac + dv[q] * ap;
           bmx[q] = vmax(f, bmx[q]);
           bmn[q] = vmin(f, bmn[q]);
-          ss[q] += f * f;
+          sum[q] += f * f;
         }
       }
       Mask flag = Mask{};
 #pragma GCC unroll 4
       for (int q = 0; q < S; ++q) {
-        flag |= (bmx[q] > rmx[q]) | (bmn[q] < rmn[q]);
-        rmx[q] = vmax(bmx[q], rmx[q]);
-        rmn[q] = vmin(bmn[q], rmn[q]);
+        flag |= (bmx[q] > run_max[q]) | (bmn[q] < run_min[q]);
+        run_max[q] = vmax(bmx[q], run_max[q]);
+        run_min[q] = vmin(bmn[q], run_min[q]);
       }
       flags[b] = flag;
     }
+    for (int q = 0; q < S; ++q) ss[q] = sum[q], rmx[q] = run_max[q], rmn[q] = run_min[q];
   }
 
   template <int N>
@@ -374,24 +385,38 @@ struct Kernel {
       default:
         return false;
     }
+    const std::size_t base = static_cast<std::size_t>(model) * kMaxDirect * W;
+    for (int q = 0; q < S; ++q) {
+      double* sp = sc.dsum.data() + base + q * W;
+      double* cp = sc.dcomp.data() + base + q * W;
+      V sum = load(sp), comp = load(cp);
+      two_sum(sum, comp, ss[q]);
+      store(sp, sum);
+      store(cp, comp);
+    }
+    // Lanes are read one by one only when some sub-block raised an extreme (rare after the first
+    // few hundred samples of a record).
     const int subs = (kb + kSub - 1) / kSub;
+    Mask any = Mask{};
+    for (int b = 0; b < subs; ++b) any |= flags[b];
     for (int l = 0; l < g.lanes; ++l) {
-      DirectSums& ds = sc.sums[static_cast<std::size_t>(l) * sh.models + model];
-      for (int q = 0; q < S; ++q) neumaier(ds.sum[q], ds.comp[q], ss[q][l]);
+      if (any[l] == 0) continue;
       LoadStatistics* out = g.stats[l] + model * S;
       for (int b = 0; b < subs; ++b) {
         if (flags[b][l] == 0) continue;
-        scalar_direct(yc, yp, l, b * kSub, std::min(kb, (b + 1) * kSub), k0, out, nullptr, sh);
+        scalar_direct(yc, yp, l, b * kSub, std::min(kb, (b + 1) * kSub), k0, out, nullptr, nullptr,
+                      sh);
       }
     }
     return true;
   }
 
   // Scalar pass over rows [k_begin, k_end) of one lane: every station's extremes (first sample on
-  // ties), and the sums when ds is given (partial blocks).
+  // ties), and the sums when sums/comps are given (partial blocks; the model's [station][lane]
+  // arrays of Scratch::dsum/dcomp).
   GUSTLOAD_KERNEL void scalar_direct(const double* yc, const double* yp, int lane, int k_begin,
-                                     int k_end, std::size_t k0, LoadStatistics* out, DirectSums* ds,
-                                     const Shared& sh) {
+                                     int k_end, std::size_t k0, LoadStatistics* out, double* sums,
+                                     double* comps, const Shared& sh) {
     const int S = sh.station_count;
     double ss[kMaxDirect] = {};
     for (int k = k_begin; k < k_end; ++k) {
@@ -403,8 +428,8 @@ struct Kernel {
         ss[q] += f * f;
       }
     }
-    if (ds) {
-      for (int q = 0; q < S; ++q) neumaier(ds->sum[q], ds->comp[q], ss[q]);
+    if (sums) {
+      for (int q = 0; q < S; ++q) two_sum(sums[q * W + lane], comps[q * W + lane], ss[q]);
     }
   }
 
@@ -492,11 +517,14 @@ struct Kernel {
       }
       flags[b] = flag;
     }
+    Mask any = Mask{};
+    for (int b = 0; b < subs; ++b) any |= flags[b];
     for (int l = 0; l < g.lanes; ++l) {
       StatState& s = sc.st[static_cast<std::size_t>(l) * sh.models + model];
       neumaier(s.scc, s.ccc, scc[l]);
       neumaier(s.scp, s.ccp, scp[l]);
       neumaier(s.spp, s.cpp, spp[l]);
+      if (any[l] == 0) continue;
       for (int b = 0; b < subs; ++b) {
         if (flags[b][l] == 0) continue;
         scalar_screened(yc, yp, l, b * kSub, std::min(kb, (b + 1) * kSub), k0, s,
@@ -641,6 +669,8 @@ struct Kernel {
     }
     const bool want_stats = g.stats[0] != nullptr;
     if (want_stats) {
+      std::fill(sc.dsum.begin(), sc.dsum.end(), 0.0);
+      std::fill(sc.dcomp.begin(), sc.dcomp.end(), 0.0);
       for (int l = 0; l < W; ++l) {
         for (int m = 0; m < sh.models; ++m) {
           StatState& s = sc.st[static_cast<std::size_t>(l) * sh.models + m];
@@ -649,7 +679,6 @@ struct Kernel {
             set_up_line(s, q, -kInf, 0.0, sh);
             set_lo_line(s, q, kInf, 0.0, sh);
           }
-          sc.sums[static_cast<std::size_t>(l) * sh.models + m] = DirectSums{};
         }
         if (l < g.lanes) {
           for (int i = 0; i < sh.models * S; ++i) {
@@ -693,7 +722,9 @@ struct Kernel {
                   static_cast<int>(std::min<std::size_t>(kb, g.len[l] > k0 ? g.len[l] - k0 : 0));
               const std::size_t i = static_cast<std::size_t>(l) * sh.models + m;
               if (sh.direct) {
-                scalar_direct(c, p, l, 0, rows, k0, g.stats[l] + m * S, &sc.sums[i], sh);
+                const std::size_t base = static_cast<std::size_t>(m) * kMaxDirect * W;
+                scalar_direct(c, p, l, 0, rows, k0, g.stats[l] + m * S, sc.dsum.data() + base,
+                              sc.dcomp.data() + base, sh);
               } else {
                 scalar_screened(c, p, l, 0, rows, k0, sc.st[i], g.stats[l] + m * S, sh, true);
               }
@@ -718,7 +749,8 @@ struct Kernel {
             LoadStatistics& out = g.stats[l][m * S + q];
             double sum2;
             if (sh.direct) {
-              sum2 = sc.sums[i].sum[q] + sc.sums[i].comp[q];
+              const std::size_t at = (static_cast<std::size_t>(m) * kMaxDirect + q) * W + l;
+              sum2 = sc.dsum[at] + sc.dcomp[at];
             } else {
               const double e = sh.stations[q] - sh.d_mid;
               sum2 = scc + e * (2.0 * scp + e * spp);
