@@ -19,10 +19,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -209,17 +211,24 @@ std::string cpu_model() {
 
 // Reads every load (a consumer's minimum): a pairwise sum, so the consumer adds one
 // floating-point add per sample to its own dependency chain, not one per load.
+// The consumer of the streaming loads: reads every one (a sum with four accumulators in
+// registers, so the reader's own cost is a few cycles, not a chain through memory).
 inline double read_all(std::span<const double> loads) {
-  double part[4] = {0, 0, 0, 0};
-  for (std::size_t i = 0; i < loads.size(); ++i) part[i % 4] += loads[i];
-  return (part[0] + part[1]) + (part[2] + part[3]);
+  const double* l = loads.data();
+  const std::size_t n = loads.size();
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) s0 += l[i], s1 += l[i + 1], s2 += l[i + 2], s3 += l[i + 3];
+  for (; i < n; ++i) s0 += l[i];
+  return (s0 + s1) + (s2 + s3);
 }
 
 // Streaming: one engine, every sample of the first records pushed one by one (reset between
-// records); the loads are read after every push. Seconds per sample, best of `repeats`.
+// records); with read_loads, all 12 loads are read after every push. Seconds per sample, best of
+// `repeats`.
 double streaming_seconds_per_sample(const std::vector<DiscreteModel>& models,
                                     const std::vector<std::span<const double>>& winds,
-                                    std::size_t records, int repeats) {
+                                    std::size_t records, int repeats, bool read_loads = true) {
   StreamingEngine e(models, kThreeStations);
   std::size_t samples = 0;
   for (std::size_t r = 0; r < records; ++r) samples += winds[r].size();
@@ -229,9 +238,9 @@ double streaming_seconds_per_sample(const std::vector<DiscreteModel>& models,
       e.reset();
       for (double w : winds[r]) {
         if (!e.push(w)) std::abort();
-        const auto loads = e.loads_g();
-        sink += read_all(loads);
+        if (read_loads) sink += read_all(e.loads_g());
       }
+      sink += e.loads_g()[0];
     }
   });
   benchmark::DoNotOptimize(sink);
@@ -300,13 +309,20 @@ int compare_main(int argc, char** argv) {
   // Series job: every load sample written, in chunks of records so memory stays bounded.
   const std::size_t M = models.size(), S = kThreeStations.size();
   const std::size_t chunk = std::min<std::size_t>(records, 64);
-  std::vector<double> series(chunk * samples * M * S);
+  // A cache-line-aligned output buffer (docs/performance.md: the engine then writes whole lines
+  // with non-temporal stores; a misaligned one costs a partial line per record, model, station
+  // and block of 128 samples).
+  const std::size_t series_count = chunk * samples * M * S;
+  std::unique_ptr<double, decltype(&std::free)> series_buffer(
+      static_cast<double*>(std::aligned_alloc(64, (series_count * sizeof(double) + 63) / 64 * 64)),
+      &std::free);
+  if (!series_buffer) return 1;
+  const std::span<double> series(series_buffer.get(), series_count);
   std::fill(series.begin(), series.end(), 0.0);
   auto run_series = [&] {
     for (std::size_t r0 = 0; r0 < records; r0 += chunk) {
       const std::size_t n = std::min(chunk, records - r0);
-      engine3.simulate_into(std::span(winds).subspan(r0, n),
-                            std::span(series).first(n * samples * M * S));
+      engine3.simulate_into(std::span(winds).subspan(r0, n), series.first(n * samples * M * S));
     }
   };
   const double t_series = best_seconds(reps, run_series);
@@ -326,6 +342,8 @@ int compare_main(int argc, char** argv) {
 
   const std::size_t stream_records = std::min<std::size_t>(records, 20);
   const double stream_s = streaming_seconds_per_sample(models, winds, stream_records, 3);
+  const double stream_push_s =
+      streaming_seconds_per_sample(models, winds, stream_records, 3, /*read_loads=*/false);
   const double batch_core_s = t_stats * T / static_cast<double>(total_samples);
 
   // Engine results for the SciPy difference: [record][model][station][max, min, rms].
@@ -360,6 +378,7 @@ int compare_main(int argc, char** argv) {
   j["plain_stats_cpu_s"] = cpu_plain;
   j["engine_stats_1_thread_cpu_s"] = cpu_stats_1thread;
   j["streaming_s_per_sample"] = stream_s;
+  j["streaming_push_only_s_per_sample"] = stream_push_s;
   j["streaming_samples"] = stream_records * samples;
   j["batch_core_s_per_sample"] = batch_core_s;
   std::ofstream(dir + "/cpp.json") << j.dump(2) << "\n";

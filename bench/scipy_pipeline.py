@@ -104,6 +104,8 @@ def report(c, s, fmt):
                     "bandwidth_fraction: job 2 (every load sample written)",
             "cost_100_over_3_stations": cost_100,
             "streaming_over_batch": stream_ratio,
+            "streaming_push_only_over_batch":
+                c["streaming_push_only_s_per_sample"] / c["batch_core_s_per_sample"],
             "max_abs_diff_g": max_diff,
             "cpu": c["cpu"],
         }, indent=2))
@@ -137,6 +139,9 @@ def report(c, s, fmt):
           f"{c['streaming_s_per_sample'] * 1e9:>8.2f} ns/sample; batch "
           f"{c['batch_core_s_per_sample'] * 1e9:.2f} core-ns/sample: "
           f"{stream_ratio:.2f}x   (target <= 2x)")
+    print(f"  {'streaming engine, push only (loads not read)':<56} "
+          f"{c['streaming_push_only_s_per_sample'] * 1e9:>8.2f} ns/sample: "
+          f"{c['streaming_push_only_s_per_sample'] / c['batch_core_s_per_sample']:.2f}x")
     e1 = c["engine_stats_1_thread_cpu_s"]
     print(f"  {'CPU time, one core each (not inflated by other load)':<56} engine {e1:.4f} s, "
           f"SciPy {s['scipy_stats_cpu_s']:.3f} s ({s['scipy_stats_cpu_s'] / e1:.0f}x), "
