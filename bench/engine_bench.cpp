@@ -341,9 +341,9 @@ int compare_main(int argc, char** argv) {
   benchmark::DoNotOptimize(plain_check);
 
   const std::size_t stream_records = std::min<std::size_t>(records, 20);
-  const double stream_s = streaming_seconds_per_sample(models, winds, stream_records, 3);
+  const double stream_s = streaming_seconds_per_sample(models, winds, stream_records, 7);
   const double stream_push_s =
-      streaming_seconds_per_sample(models, winds, stream_records, 3, /*read_loads=*/false);
+      streaming_seconds_per_sample(models, winds, stream_records, 7, /*read_loads=*/false);
   const double batch_core_s = t_stats * T / static_cast<double>(total_samples);
 
   // Engine results for the SciPy difference: [record][model][station][max, min, rms].
