@@ -9,7 +9,10 @@
 // Construct once (all allocation happens there); push() then does no allocation, no lock and no
 // I/O (tests/streaming_test.cpp checks this with a counting global operator new). Per pushed
 // sample it runs the 2 M basis recursions in SIMD lanes (recursions of all models side by side)
-// and one multiply-add per station; docs/performance.md gives the measured cost per sample.
+// and one multiply-add per station. Up to 4 models of order <= 3 and 32 loads (the paper's family)
+// take a fast kernel: all 8 recursions in one 8-lane vector, the loads gathered from the lanes by
+// permutes, built for AVX-512, AVX2 and SSE2 and picked per CPU (simd.hpp); docs/performance.md
+// gives the measured cost per sample.
 //
 // Latency. A model whose triangle-hold numerator has b_0 != 0 (models 2 and 3, Fig. 12)
 // anticipates the wind by one sample: its load at sample k needs u[k+1]. So the load of sample k
