@@ -3,6 +3,7 @@
 // series; bad input named.
 #include "gustload/batch.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -241,19 +242,37 @@ TEST(BatchEngine, OneStationAndOneThreadGiveTheSameNumbers) {
   }
 }
 
-TEST(BatchEngine, NonFiniteSampleIsAnInputErrorNamingRecordAndSample) {
-  auto winds = assorted_winds();
-  winds[6][2345] = std::numeric_limits<double>::quiet_NaN();
-  const BatchEngine engine(family(), kStations);
-  try {
-    (void)engine.statistics(spans(winds));
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("wind record 7: sample 2345"), std::string::npos)
-        << e.what();
-  }
-  winds[6][2345] = std::numeric_limits<double>::infinity();
-  EXPECT_THROW((void)engine.simulate(spans(winds)), InputError);
+// A non-finite sample is found wherever it sits: in the vector-checked tiles of a full lane group
+// (equal-length records: every sample) or in the scalar rows of a short or ragged group.
+TEST_P(BatchKernels, NonFiniteSampleIsAnInputErrorNamingRecordAndSample) {
+  if (!runnable()) GTEST_SKIP() << "this CPU lacks " << to_string(GetParam());
+  const BatchEngine engine(family(), kStations, options());
+  auto expect_named = [&](std::vector<std::vector<double>> winds, std::size_t record,
+                          std::size_t sample, double bad) {
+    winds[record][sample] = bad;
+    const std::string want = fmt::format("wind record {}: sample {}", record + 1, sample);
+    for (const bool series : {false, true}) {
+      try {
+        if (series) {
+          (void)engine.simulate(spans(winds));
+        } else {
+          (void)engine.statistics(spans(winds));
+        }
+        ADD_FAILURE() << "no error for " << want;
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+      }
+    }
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  expect_named(assorted_winds(), 6, 2345, nan);
+  expect_named(assorted_winds(), 6, 2345, -inf);
+  std::vector<std::vector<double>> equal(16, std::vector<double>(700, 1.0));
+  for (std::size_t r = 0; r < equal.size(); ++r) equal[r][r * 37] = 0.5;  // not all alike
+  expect_named(equal, 11, 389, inf);  // inside a tile of a full group
+  expect_named(equal, 3, 0, nan);     // the first sample (also y[-1] = b_0 u[0])
+  expect_named(equal, 15, 699, nan);  // the last one, read as the hold too
 }
 
 TEST(BatchEngine, EmptyRecordMismatchedModelsAndWrongOutputSizeAreInputErrors) {
