@@ -100,15 +100,16 @@ inline void neumaier(double& sum, double& comp, double x) {
 
 struct Scratch {
   int width = 0;
-  std::vector<double> u;   // (H + K + 1) x W: u[k0-H .. k0+K]
-  std::vector<double> yc;  // (H + K) x W: y_cg[k0-H .. k0+K-1]
-  std::vector<double> yp;
-  std::vector<double> hist;  // models x 2 x H x W: y history carried between blocks
-  std::vector<double> tc;    // W x K transposes for the series
-  std::vector<double> tp;
+  // Cache-line aligned: every row is one vector, and no vector access straddles two lines.
+  AlignedVector<double> u;   // (H + K + 1) x W: u[k0-H .. k0+K]
+  AlignedVector<double> yc;  // (H + K) x W: y_cg[k0-H .. k0+K-1]
+  AlignedVector<double> yp;
+  AlignedVector<double> hist;  // models x 2 x H x W: y history carried between blocks
+  AlignedVector<double> tc;    // W x K transposes for the series
+  AlignedVector<double> tp;
   std::vector<StatState> st;  // W x models
   // Direct path: sum of dn^2 and its compensation, [model][station][lane] (kMaxDirect stations).
-  std::vector<double> dsum, dcomp;
+  AlignedVector<double> dsum, dcomp;
   void prepare(int models, int w) {
     width = w;
     u.assign(static_cast<std::size_t>(H + K + 1) * w, 0.0);

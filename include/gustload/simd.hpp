@@ -5,6 +5,10 @@
 // one is for tests of every instantiation and for benchmarks.
 #pragma once
 
+#include <cstddef>
+#include <new>
+#include <vector>
+
 namespace gustload {
 
 enum class InstructionSet {
@@ -22,5 +26,25 @@ bool cpu_supports(InstructionSet isa);
 /// automatic resolved to the widest this CPU runs; others returned as they are after checking
 /// the CPU has them (InputError naming `what` otherwise).
 InstructionSet resolve_instruction_set(InstructionSet isa, const char* what);
+
+/// Allocator of cache-line-aligned storage (64 bytes): a vector's 8-double rows then never
+/// straddle two lines, which would split every 64-byte load and store of the kernels (and defeat
+/// store-to-load forwarding between consecutive pushes of the streaming engine).
+template <class T>
+struct CacheAlignedAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheAlignedAllocator() = default;
+  template <class U>
+  CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t n) noexcept { ::operator delete(p, n * sizeof(T), kAlignment); }
+  template <class U>
+  bool operator==(const CacheAlignedAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+template <class T>
+using AlignedVector = std::vector<T, CacheAlignedAllocator<T>>;
 
 }  // namespace gustload

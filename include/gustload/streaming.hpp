@@ -121,7 +121,7 @@ class StreamingEngine {
   std::vector<double> saved_y_;  // for finish()
   std::vector<double> window_;   // u[n], u[n-1], ..., u[n-N-1]
   std::vector<double> lagged_;   // lanes: 1 for recursions with latency 1 (rest at sample -1)
-  std::vector<double> loads_;    // M x S (padded to whole vectors on the fast path)
+  AlignedVector<double> loads_;  // M x S (padded to whole vectors on the fast path)
   std::size_t load_count_ = 0;   // M x S
   // Fast path (8 lanes, order <= 3, up to 32 loads): one block with the coefficients, history,
   // input window and the station of each load; the lanes each load reads; the kernel picked for
@@ -130,7 +130,7 @@ class StreamingEngine {
                               double u);
   FastKernel fast_kernel_ = nullptr;
   InstructionSet kernel_ = InstructionSet::automatic;
-  std::vector<double> fast_block_;
+  AlignedVector<double> fast_block_;
   std::vector<long long> fast_lanes_;  // y_cg lanes, then y_per_ft lanes: groups x 8 each
   int fast_groups_ = 0;
   std::uint64_t pushed_ = 0;
