@@ -125,9 +125,8 @@ struct FastLayout {
   static constexpr int size(int groups) { return d + 8 * groups; }
 };
 typedef long long Index __attribute__((vector_size(8 * sizeof(long long))));
-typedef double Half __attribute__((vector_size(4 * sizeof(double))));
 
-template <int Unused>
+// Inlined into one function per instruction set below.
 __attribute__((always_inline)) inline void fast_body(double* __restrict block,
                                                      const long long* __restrict lanes,
                                                      double* __restrict loads, int groups,
@@ -170,27 +169,21 @@ __attribute__((always_inline)) inline void fast_body(double* __restrict block,
     std::memcpy(&ip, lanes + 8 * (groups + g), sizeof(Index));
     std::memcpy(&d, dq + 8 * g, sizeof(Vec));
     const Vec out = __builtin_shuffle(acc, ic) + d * __builtin_shuffle(acc, ip);
-    // Two 4-double stores, not one of 8 (the empty asm keeps GCC from merging them): this CPU
-    // forwards a reader's 8-byte loads from them at once, from a 64-byte store it does not
-    // (measured: ~3 ns less per push + read of 12 loads).
-    const Half lo = {out[0], out[1], out[2], out[3]}, hi = {out[4], out[5], out[6], out[7]};
-    std::memcpy(loads + 8 * g, &lo, sizeof(Half));
-    __asm__ volatile("" ::: "memory");
-    std::memcpy(loads + 8 * g + 4, &hi, sizeof(Half));
+    std::memcpy(loads + 8 * g, &out, sizeof(Vec));  // loads_ is cache-line aligned: one line
   }
 }
 
 __attribute__((target("arch=x86-64-v4"))) void fast_step_v4(double* block, const long long* lanes,
                                                             double* loads, int groups, double u) {
-  fast_body<4>(block, lanes, loads, groups, u);
+  fast_body(block, lanes, loads, groups, u);
 }
 __attribute__((target("arch=x86-64-v3"))) void fast_step_v3(double* block, const long long* lanes,
                                                             double* loads, int groups, double u) {
-  fast_body<3>(block, lanes, loads, groups, u);
+  fast_body(block, lanes, loads, groups, u);
 }
 void fast_step_baseline(double* block, const long long* lanes, double* loads, int groups,
                         double u) {
-  fast_body<1>(block, lanes, loads, groups, u);
+  fast_body(block, lanes, loads, groups, u);
 }
 
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten)) void
