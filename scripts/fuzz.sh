@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ (clang, ASan + UBSan, in build-fuzz/) and runs each for
 # SECONDS, as many at a time as there are cores; exits non-zero on any crash, sanitizer report,
-# leak, timeout (an input running longer than 10 s) or out-of-memory (2 GiB), keeping the
-# reproducer and printing how to rerun it. The last line is
+# leak, timeout (an input running longer than 10 s; GUSTLOAD_FUZZ_TIMEOUT) or out-of-memory
+# (2 GiB), keeping the reproducer and printing how to rerun it. The last line is
 #   fuzz: N targets, M executions, K crashes
 # (M summed from libFuzzer's final statistics). docs/fuzzing.md explains the targets.
 #
 # Usage: scripts/fuzz.sh SECONDS [TARGET...]        (TARGET: e.g. wind_spec; default: all)
 # Environment: GUSTLOAD_FUZZ_BUILD_DIR (default build-fuzz), GUSTLOAD_FUZZ_PARALLEL (targets run
 # at once; default: the number of cores), GUSTLOAD_FUZZ_RUNS (also stop each target after this many
-# executions: the long run is GUSTLOAD_FUZZ_RUNS=10000000 scripts/fuzz.sh 86400).
+# executions: the long run is GUSTLOAD_FUZZ_RUNS=10000000 scripts/fuzz.sh 86400),
+# GUSTLOAD_FUZZ_TIMEOUT (seconds one input may run before it counts as a hang; default 10: a long
+# run under `nice` on a busy machine wants more, or a starved process reads as a hang).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:?usage: scripts/fuzz.sh SECONDS [TARGET...]}"
@@ -65,7 +67,7 @@ run_target() {
   local seeds=()
   [[ -d "fuzz/corpus/$t" ]] && seeds=("fuzz/corpus/$t")
   local rc=0
-  "$dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="${GUSTLOAD_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
     -max_len="$(max_len "$t")" "${dict[@]}" -artifact_prefix="$dir/artifacts/$t/" \
     -print_final_stats=1 "${runs[@]}" "$dir/corpus/$t" "${seeds[@]}" >"$dir/logs/$t.log" 2>&1 || rc=$?
   echo "$rc" >"$dir/logs/$t.rc"
