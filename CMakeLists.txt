@@ -11,6 +11,11 @@ option(GUSTLOAD_INSTALL "Generate install rules" ${GUSTLOAD_TOP_LEVEL})
 option(GUSTLOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GUSTLOAD_WERROR "Treat warnings as errors" OFF)
 option(GUSTLOAD_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies GUSTLOAD_SANITIZE)" OFF)
+# The tests, the CLI and the Python module compile a few sources per compiler run: the inline code
+# of the header-only libraries they all use (GoogleTest, CLI11, nlohmann-json, pybind11, fmt) is
+# then compiled once per batch rather than once per source, about half the build. OFF compiles
+# every source on its own (to check that each includes what it uses).
+option(GUSTLOAD_UNITY_BUILD "Unity builds of the tests, CLI and Python module" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

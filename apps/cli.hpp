@@ -117,6 +117,10 @@ inline nlohmann::json json_or_null(double value) {
 }
 /// A model's lag for JSON: the number for model 4, null otherwise.
 nlohmann::json lag_json(const ModelSpec& spec);
+/// An optional value for JSON (times factor, e.g. a unit conversion), null when absent.
+inline nlohmann::json optional_json(const std::optional<double>& v, double factor = 1.0) {
+  return v ? nlohmann::json(*v * factor) : nlohmann::json(nullptr);
+}
 
 /// The files a run reads (the given ones and those of file winds), for write_result's inputs.
 std::vector<std::string> input_files(const std::vector<WindSpec>& winds,

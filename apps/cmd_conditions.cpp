@@ -11,10 +11,6 @@
 namespace gustload::cli {
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& v, double factor = 1.0) {
-  return v ? nlohmann::json(*v * factor) : nlohmann::json(nullptr);
-}
-
 constexpr double kDegPerRad = 1.0 / units::kRadiansPerDegree;
 
 std::string conditions_json(const Aircraft& a, const std::vector<ConditionSummary>& rows) {

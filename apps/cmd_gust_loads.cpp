@@ -123,10 +123,6 @@ nlohmann::json tuned_json(const TunedGustResult& r) {
   return out;
 }
 
-nlohmann::json optional_json(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
 std::string turbulence_text(const TurbulenceLoadsResult& r) {
   std::string t =
       "# gustload turbulence-loads (CS-25.341(b)): von Karman, A-bar = sqrt(int |H|^2 "

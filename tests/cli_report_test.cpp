@@ -23,10 +23,7 @@ const std::string kFig12Args =
     "--condition R191-06 --model 1 --model 2 --model 3 --model 4 --lag 200 --lag 20 --station cg "
     "--wind step:9.84@0.06 --duration 5";
 
-std::string temp_path(const std::string& name) {
-  static const gustload::testing::TempDir dir;
-  return dir.path(name);
-}
+using gustload::testing::temp_path;
 
 TEST(CliReport, WritesTheReportAndSummarisesIt) {
   const std::string path = temp_path("three.html");

@@ -62,6 +62,13 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
   return dir.path(name);
 }
 
+/// A path (not created) in this test process's own temporary directory: ctest runs the tests of
+/// one executable in parallel processes.
+inline std::string temp_path(const std::string& name) {
+  static const TempDir dir;
+  return dir.path(name);
+}
+
 /// The message of the InputError f() throws, or "" when it throws none.
 template <class F>
 std::string error_of(F&& f) {

@@ -20,7 +20,7 @@
 namespace gustload {
 namespace {
 
-struct Aircraft {
+struct PitchVariant {
   std::string name;
   FlightPoint point;
 };
@@ -37,8 +37,8 @@ double cm_alpha_for_lambda0(const FlightPoint& p, double target) {
 
 // The pitch dynamics the domain must cover: the paper's, near-neutral (one short-period pole at
 // ~1e-6 of its usual size), real (CMq x 20), stiff real (|p| ~ 1e4 1/s) and stiff oscillatory.
-std::vector<Aircraft> aircraft_variants() {
-  std::vector<Aircraft> out;
+std::vector<PitchVariant> aircraft_variants() {
+  std::vector<PitchVariant> out;
   const FlightPoint base = resolve(boeing_757_200(), "R191-06");
   out.push_back({"R191-06", base});
   out.push_back({"R233-04", resolve(boeing_757_200(), "R233-04")});
@@ -88,7 +88,7 @@ TEST(DeltaForm, MatchesTheLongDoubleFirstOrderHoldOverTheWholeDomain) {
   double worst = 0.0, worst_b757 = 0.0;
   std::string where;
   int cases = 0;
-  for (const Aircraft& a : aircraft_variants()) {
+  for (const PitchVariant& a : aircraft_variants()) {
     for (bool gravity : {false, true}) {
       for (const ModelSpec& spec : every_spec(gravity)) {
         const StateSpaceModel ss = state_space_model(a.point, spec);
@@ -153,7 +153,7 @@ TEST(DeltaForm, IsTheExactHoldOfTheTransferFunctionItRealizes) {
   // ~1e-10 relative rounding in either).
   double worst = 0.0;
   std::string where;
-  for (const Aircraft& a : aircraft_variants()) {
+  for (const PitchVariant& a : aircraft_variants()) {
     for (bool gravity : {false, true}) {
       for (const ModelSpec& spec : every_spec(gravity)) {
         const StationTransferFunction H = model_transfer_function(a.point, spec);

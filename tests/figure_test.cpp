@@ -32,10 +32,7 @@ using gustload::testing::read_file;
 
 namespace fs = std::filesystem;
 
-std::string temp_path(const std::string& name) {
-  static const gustload::testing::TempDir dir;
-  return dir.path(name);
-}
+using gustload::testing::temp_path;
 
 // The paper's Fig. 12 study (R191-06, step of +9.84 ft/s at 0.06 s, h = 0.02 s, 5 s) at the given
 // stations.

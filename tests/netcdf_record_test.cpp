@@ -27,7 +27,7 @@ using testing::write_temp;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-std::string temp_path(const std::string& name) { return write_temp(name, ""); }
+using testing::temp_path;
 
 // A research-aircraft layout: Time(Time) in CF units, a 1 Hz variable, a 4-per-step variable.
 NcFile aircraft_file(bool netcdf4) {

@@ -44,7 +44,7 @@ TEST(NpyArray, MapsEveryRecordOfVersion1And2And3Files) {
   for (int major : {1, 2, 3}) {
     SCOPED_TRACE(major);
     const std::string path =
-        dir.write("v" + std::to_string(major) + ".npy", npy_bytes(npy_dict(3, 5), data, major));
+        dir.write(fmt::format("v{}.npy", major), npy_bytes(npy_dict(3, 5), data, major));
     const NpyArray a(path);
     EXPECT_EQ(a.header().major, major);
     ASSERT_EQ(a.records(), 3u);

@@ -35,11 +35,7 @@ using gustload::ReportStudy;
 using gustload::testing::embedded_report_data;
 using nlohmann::json;
 
-// One directory per test process: ctest runs the tests of this file in parallel.
-std::string temp_path(const std::string& name) {
-  static const gustload::testing::TempDir dir;
-  return dir.path(name);
-}
+using gustload::testing::temp_path;
 
 std::vector<ModelSpec> fig12_models() {
   return {ModelSpec::make(1), ModelSpec::make(2), ModelSpec::make(3), ModelSpec::make(4, 200),
