@@ -147,14 +147,15 @@ std::vector<ModelSpec> ModelOptions::specs(const Context& ctx) const {
   std::vector<ModelSpec> out;
   bool model4 = false;
   for (int number : models) {
-    if (number == 4) {
+    const ModelKind kind = model_kind_from_number(number);
+    if (kind == ModelKind::lagged_penetration) {
       model4 = true;
       if (lags_per_s.empty()) {
         throw InputError("model 4 needs an aerodynamic lag: add --lag L (1/s), e.g. --lag 20");
       }
-      for (double lag : lags_per_s) out.push_back(ModelSpec::make(4, lag, gravity));
+      for (double lag : lags_per_s) out.push_back(ModelSpec::make(kind, lag, gravity));
     } else {
-      out.push_back(ModelSpec::make(number, 0.0, gravity));
+      out.push_back(ModelSpec::make(kind, 0.0, gravity));
     }
   }
   if (!model4 && !lags_per_s.empty()) {
@@ -193,7 +194,7 @@ void ProgressBar::finish() {
 }
 
 nlohmann::json lag_json(const ModelSpec& spec) {
-  return spec.number == 4 ? nlohmann::json(spec.lag_per_s) : nlohmann::json(nullptr);
+  return spec.has_lag() ? nlohmann::json(spec.lag_per_s) : nlohmann::json(nullptr);
 }
 
 std::vector<std::string> input_files(const std::vector<WindSpec>& winds,

@@ -47,8 +47,9 @@ std::string batch_json(const Aircraft& aircraft, const BatchFilesResult& r) {
   j["condition"] = r.point.condition_name;
   j["dt_s"] = r.dt_s;
   for (const auto& spec : r.models) {
-    j["models"].push_back(
-        {{"model", spec.number}, {"label", spec.label()}, {"lag_per_s", lag_json(spec)}});
+    j["models"].push_back({{"model", model_number(spec.kind)},
+                           {"label", spec.label()},
+                           {"lag_per_s", lag_json(spec)}});
   }
   for (std::size_t s = 0; s < r.stations_ft.size(); ++s) {
     j["stations"].push_back({{"name", r.station_names[s]}, {"d_ft", r.stations_ft[s]}});
@@ -67,7 +68,7 @@ std::string batch_json(const Aircraft& aircraft, const BatchFilesResult& r) {
     for (std::size_t m = 0; m < r.models.size(); ++m) {
       for (std::size_t s = 0; s < r.stations_ft.size(); ++s) {
         const LoadStatistics& st = r.at(i, m, s);
-        o["loads"].push_back({{"model", r.models[m].number},
+        o["loads"].push_back({{"model", model_number(r.models[m].kind)},
                               {"label", r.models[m].label()},
                               {"station", r.station_names[s]},
                               {"d_ft", r.stations_ft[s]},
@@ -97,12 +98,11 @@ std::string batch_csv(const Aircraft& aircraft, const BatchFilesResult& r) {
     const BatchRecordInfo& rec = r.records[i];
     const std::string seed = rec.seed ? fmt::format("{}", *rec.seed) : "";
     for (std::size_t m = 0; m < r.models.size(); ++m) {
-      const std::string lag =
-          r.models[m].number == 4 ? fmt::format("{}", r.models[m].lag_per_s) : "";
+      const std::string lag = r.models[m].has_lag() ? fmt::format("{}", r.models[m].lag_per_s) : "";
       for (std::size_t s = 0; s < r.stations_ft.size(); ++s) {
         const LoadStatistics& st = r.at(i, m, s);
         fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", i + 1,
-                       csv_field(rec.source), seed, r.models[m].number, lag,
+                       csv_field(rec.source), seed, model_number(r.models[m].kind), lag,
                        csv_field(r.station_names[s]), r.stations_ft[s], rec.samples, st.max_g,
                        r.time_s(i, st.max_sample), st.min_g, r.time_s(i, st.min_sample),
                        st.peak_abs_g(), st.rms_g);

@@ -1,41 +1,14 @@
 // gustload cabin: the exact load envelope along the cabin (cabin_envelopes in cabin_envelope.hpp).
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "gustload/cabin_envelope.hpp"
+#include "gustload/result_json.hpp"
 #include "study_options.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
-
-nlohmann::json envelope_json(const StudyResult& r, const std::vector<CabinEnvelope>& envelopes) {
-  nlohmann::json out;
-  out["aircraft"] = r.point.aircraft_name;
-  out["condition"] = r.point.condition_name;
-  out["wind"] = r.wind_description;
-  out["dt_s"] = r.dt_s;
-  out["rows"] = nlohmann::json::array();
-  for (const CabinEnvelope& e : envelopes) {
-    nlohmann::json stations = nlohmann::json::array();
-    for (const EnvelopeStation& s : e.stations) {
-      stations.push_back({{"station_ft", s.station_ft},
-                          {"dn_max_g", s.dn_max_g},
-                          {"t_max_s", s.t_max_s},
-                          {"dn_min_g", s.dn_min_g},
-                          {"t_min_s", s.t_min_s},
-                          {"rms_g", s.rms_g},
-                          {"breakpoint", s.breakpoint}});
-    }
-    out["rows"].push_back({{"model", e.spec.number},
-                           {"lag_per_s", lag_json(e.spec)},
-                           {"gravity", e.spec.include_gravity},
-                           {"stations", stations},
-                           {"rms_quadratic_g2", e.rms_quadratic_g2}});
-  }
-  return out;
-}
 
 std::string envelope_text(const Aircraft& aircraft, const StudyResult& r,
                           const std::vector<CabinEnvelope>& envelopes) {
@@ -44,22 +17,32 @@ std::string envelope_text(const Aircraft& aircraft, const StudyResult& r,
       "forward (ft); dn_max and dn_min are exactly linear between listed stations (* = a corner "
       "of the envelope)\n",
       r.point.aircraft_name, r.point.condition_name, r.wind_description, r.dt_s);
+  const int decimals = time_decimals(r.dt_s, r.t_s.empty() ? 0.0 : r.t_s.front());
   for (const CabinEnvelope& e : envelopes) {
     const auto& c = e.rms_quadratic_g2;
     out += fmt::format("\n{}: rms(d)^2 = {} g^2 {:+} g^2/ft * d {:+} g^2/ft^2 * d^2\n",
                        e.spec.label(), c[0], c[1], c[2]);
-    out += fmt::format("{:>12} {:>10} {:>11} {:>10} {:>11} {:>9}  {}\n", "station [ft]",
-                       "dn_max [g]", "t_max [s]", "dn_min [g]", "t_min [s]", "rms [g]", "name");
+    TextTable table(TextTable::Units::in_header);
+    table
+        .column({"station", "ft", "", 12})  // the distance and '*' at a corner
+        .column({"dn_max", "g", "{:.5f}", 10})
+        .column({"t_max", "s", "{:.6g}", 11})
+        .column({"dn_min", "g", "{:.5f}", 10})
+        .column({"t_min", "s", "{:.6g}", 11})
+        .column({"rms", "g", "{:.5f}", 9})
+        .column({"name", "", "", 0, TextTable::Align::left, 2});
     for (const EnvelopeStation& s : e.stations) {
-      out += fmt::format("{:>11.6g}{} {:>10.5f} {:>11.6g} {:>10.5f} {:>11.6g} {:>9.5f}  {}\n",
-                         s.station_ft, s.breakpoint ? '*' : ' ', s.dn_max_g, s.t_max_s, s.dn_min_g,
-                         s.t_min_s, s.rms_g, aircraft.station_name(s.station_ft));
+      table.add_row({fmt::format("{:.6g}{}", s.station_ft, s.breakpoint ? '*' : ' '), s.dn_max_g,
+                     s.t_max_s, s.dn_min_g, s.t_min_s, s.rms_g,
+                     aircraft.station_name(s.station_ft)});
     }
+    out += table.str();
     const EnvelopeStation &hi = e.worst_max(), &lo = e.worst_min();
     out += fmt::format(
         "largest dn_max {:.5f} g at {} ft (t = {} s); smallest dn_min {:.5f} g at {} ft (t = {} "
         "s)\n",
-        hi.dn_max_g, hi.station_ft, hi.t_max_s, lo.dn_min_g, lo.station_ft, lo.t_min_s);
+        hi.dn_max_g, hi.station_ft, time_text(hi.t_max_s, decimals), lo.dn_min_g, lo.station_ft,
+        time_text(lo.t_min_s, decimals));
   }
   return out;
 }
@@ -94,7 +77,7 @@ Command register_cabin_command(CLI::App& app, Context& ctx) {
             std::size_t listed = 0;
             for (const auto& e : envelopes) listed += e.stations.size();
             write_result(ctx, *out,
-                         ctx.json() ? envelope_json(r, envelopes).dump() + "\n"
+                         ctx.json() ? to_json(r, envelopes) + "\n"
                                     : envelope_text(ctx.aircraft(), r, envelopes),
                          fmt::format("{} model(s), {} .. {} ft, {} listed stations",
                                      envelopes.size(), grid.from_ft, grid.to_ft, listed),

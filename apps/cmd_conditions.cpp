@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "gustload/coefficients.hpp"
 #include "gustload/units.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -73,16 +74,20 @@ std::string conditions_text(const Aircraft& a, const std::vector<ConditionSummar
   t += "\n  stations (d positive forward of the c.g.):";
   for (const auto& s : a.stations) t += fmt::format(" {} = {:+g} ft", s.name, s.d_ft);
   t += "\n\n";
+  // One column per condition; the units are in the row labels ("Altitude, ft").
+  TextTable table;
+  table.column({"Parameter", "", "", 34, TextTable::Align::left});
+  for (const auto& r : rows)
+    table.column({r.condition.name, "", "", 14, TextTable::Align::right, 0});
   auto row = [&](const std::string& label, auto value_of) {
-    t += fmt::format("{:<34}", label);
-    for (const auto& r : rows) t += fmt::format("{:>14}", value_of(r));
-    t += "\n";
+    std::vector<TextTable::Cell> cells{label};
+    for (const auto& r : rows) cells.emplace_back(value_of(r));
+    table.add_row(cells);
   };
   auto opt = [](const std::optional<double>& v, const char* f, double factor = 1.0) {
     return v ? fmt::format(fmt::runtime(f), *v * factor) : std::string("-");
   };
   using Row = ConditionSummary;
-  row("Parameter", [](const Row& r) { return r.condition.name; });
   row("Altitude, ft", [&](const Row& r) { return opt(r.condition.altitude_ft, "{:.0f}"); });
   row("Gross weight, lbf",
       [](const Row& r) { return fmt::format("{:.0f}", r.condition.weight_lbf); });
@@ -105,7 +110,7 @@ std::string conditions_text(const Aircraft& a, const std::vector<ConditionSummar
   derivative("CMa, 1/rad", &StabilityDerivatives::CM_alpha);
   derivative("CMad, 1/rad", &StabilityDerivatives::CM_alphadot);
   derivative("CMq, 1/rad", &StabilityDerivatives::CM_q);
-  t += "derived:\n";
+  table.add_line("derived:");
   row("Density, slug/ft^3",
       [](const Row& r) { return fmt::format("{:.4e}", r.point.density_slugft3); });
   row("Pitch inertia, slug ft^2",
@@ -119,7 +124,7 @@ std::string conditions_text(const Aircraft& a, const std::vector<ConditionSummar
   });
   row("Short period damping ratio, -",
       [](const Row& r) { return fmt::format("{:.4f}", r.short_period.damping_ratio); });
-  return t;
+  return t + table.str();
 }
 
 }  // namespace

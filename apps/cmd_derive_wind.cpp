@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "gustload/derive_wind.hpp"
 #include "gustload/validation.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -43,10 +44,11 @@ void run_derive_wind(const Context& ctx, const DeriveWindOptions& o) {
   } else {
     body = derived_wind_csv(w);
   }
+  const int decimals = time_decimals(w.t_s.size() > 1 ? w.t_s[1] - w.t_s[0] : 0.0, w.t_s.front());
   write_result(
       ctx, o.out, body,
       fmt::format("{} samples, t = {} .. {} s at the c.g.; interpolated: {}", w.t_s.size(),
-                  w.t_s.front(), w.t_s.back(),
+                  time_text(w.t_s.front(), decimals), time_text(w.t_s.back(), decimals),
                   w.interpolated.empty() ? std::string("none")
                                          : fmt::format("{}", fmt::join(w.interpolated, ", "))),
       {o.flight});

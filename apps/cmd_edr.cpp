@@ -2,14 +2,14 @@
 // accelerometer record (edr_from_wind, edr_from_acceleration in edr.hpp).
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "gustload/edr.hpp"
 #include "gustload/errors.hpp"
 #include "gustload/flight_data.hpp"
+#include "gustload/result_json.hpp"
 #include "gustload/study.hpp"
 #include "gustload/wind.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -84,37 +84,22 @@ std::string edr_text(const FlightPoint& point, const EdrEstimate& e) {
       e.method, point.aircraft_name, point.condition_name, point.true_airspeed_ftps, e.window_s,
       e.band_low_hz, e.band_high_hz, e.ordinates,
       e.noise_floor ? ", white noise floor fitted" : "");
-  out += fmt::format("{:>14} {:>14} {:>20}  {}\n", "t_start [s]", "t_end [s]", "EDR [m^(2/3)/s]",
-                     "ICAO");
+  TextTable table(TextTable::Units::in_header);
+  table.column({"t_start", "s", "{:.8g}", 14})
+      .column({"t_end", "s", "{:.8g}", 14})
+      .column({"EDR", "m^(2/3)/s", "{:.4f}", 20})
+      .column({"ICAO", "", "", 0, TextTable::Align::left, 2});
   for (const EdrWindow& w : e.windows) {
-    out += fmt::format("{:>14.8g} {:>14.8g} {:>20.4f}  {}\n", w.t_start_s, w.t_end_s,
-                       w.edr_m23_per_s, icao_category_name(icao_category(w.edr_m23_per_s)));
+    table.add_row({w.t_start_s, w.t_end_s, w.edr_m23_per_s,
+                   icao_category_name(icao_category(w.edr_m23_per_s))});
   }
+  out += table.str();
   out += fmt::format(
       "median {:.4f} m^(2/3)/s, mean {:.4f} m^(2/3)/s, peak {:.4f} m^(2/3)/s: ICAO Annex 3 "
       "category of the peak: {}\n",
       e.median_edr_m23_per_s, e.mean_edr_m23_per_s, e.peak_edr_m23_per_s,
       icao_category_name(e.peak_category));
   return out;
-}
-
-nlohmann::json edr_json(const FlightPoint& point, const EdrEstimate& e) {
-  nlohmann::json windows = nlohmann::json::array();
-  for (const EdrWindow& w : e.windows) {
-    windows.push_back(
-        {{"t_start_s", w.t_start_s}, {"t_end_s", w.t_end_s}, {"edr_m23_per_s", w.edr_m23_per_s}});
-  }
-  return {{"method", e.method},
-          {"condition", point.condition_name},
-          {"true_airspeed_ftps", point.true_airspeed_ftps},
-          {"window_s", e.window_s},
-          {"noise_floor", e.noise_floor},
-          {"band_hz", {e.band_low_hz, e.band_high_hz}},
-          {"windows", windows},
-          {"median_edr_m23_per_s", e.median_edr_m23_per_s},
-          {"peak_edr_m23_per_s", e.peak_edr_m23_per_s},
-          {"mean_edr_m23_per_s", e.mean_edr_m23_per_s},
-          {"icao_category", icao_category_name(e.peak_category)}};
 }
 
 void run_edr(const Context& ctx, const EdrCliOptions& o) {
@@ -137,7 +122,7 @@ void run_edr(const Context& ctx, const EdrCliOptions& o) {
       o.flight.empty() ? from_wind(ctx, o, point, eo) : from_acceleration(ctx, o, point, eo);
   const std::vector<std::string> inputs =
       o.flight.empty() ? input_files({WindSpec::parse(o.wind)}) : std::vector{o.flight};
-  write_result(ctx, o.out, ctx.json() ? edr_json(point, e).dump() + "\n" : edr_text(point, e),
+  write_result(ctx, o.out, ctx.json() ? to_json(e, &point) + "\n" : edr_text(point, e),
                fmt::format("{} window(s) of {} s, peak EDR {:.4f} m^(2/3)/s ({})", e.windows.size(),
                            e.window_s, e.peak_edr_m23_per_s, icao_category_name(e.peak_category)),
                inputs);

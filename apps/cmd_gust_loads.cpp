@@ -2,13 +2,13 @@
 // CS-25.341(b) continuous-turbulence A-bar and N0 (gust_loads.hpp).
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "gustload/csv.hpp"
 #include "gustload/figure.hpp"
 #include "gustload/gust_loads.hpp"
 #include "gustload/report.hpp"
+#include "gustload/result_json.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -35,6 +35,18 @@ void add_certification_options(CLI::App& cmd, CertificationOptions& o) {
       ->check(quantity_check(Quantity::alleviation_factor));
 }
 
+/// The fields both requests share (TunedGustRequest, TurbulenceLoadsRequest), from the options.
+template <class Request>
+Request certification_request(const Context& ctx, const CertificationOptions& o) {
+  Request request;
+  request.condition = ctx.condition(o.condition);
+  request.models = o.models.specs(ctx);
+  request.stations = o.stations;
+  request.speed = parse_design_speed(o.speed);
+  request.fg = o.fg;
+  return request;
+}
+
 std::string series_label(const ModelSpec& spec, const std::string& station, double d_ft) {
   return paper_model_legend(spec, LegendText::unicode) + ", " + station_legend(station, d_ft);
 }
@@ -59,72 +71,44 @@ std::string header(const CertificationCondition& c) {
       c.fg_source);
 }
 
+// The model, L and station columns both tables start with.
+TextTable model_table() {
+  TextTable t;
+  t.column({"model", "", "", 6}).column({"L", "1/s", "", 7}).column({"station", "ft", "", 9});
+  return t;
+}
+
+std::vector<TextTable::Cell> model_cells(const ModelSpec& spec, const std::string& station,
+                                         double d_ft) {
+  return {std::to_string(model_number(spec.kind)),
+          spec.has_lag() ? fmt::format("{:g}", spec.lag_per_s) : "-", station_label(station, d_ft)};
+}
+
 std::string tuned_text(const TunedGustResult& r) {
   std::string t =
       "# gustload tuned-gust (CS-25.341(a)): 1-cos gust U_ds = U_ref F_g (H/350 "
       "ft)^(1/6), exact response; dn positive down for a positive (down) gust\n";
   t += header(r.condition);
   t += fmt::format("# U_ref = {:.6g} ft/s EAS\n", r.u_ref_eas_ftps);
-  constexpr const char* kRow =
-      "{:>6} {:>7} {:>9} {:>8} {:>11} {:>10} {:>10} {:>10} {:>8} {:>9} {:>9}\n";
-  t += fmt::format(kRow, "model", "L", "station", "H", "U_ds", "peak|dn|", "dn_max", "dn_min",
-                   "t_peak", "1+|dn|", "1-|dn|");
-  t += fmt::format(kRow, "", "[1/s]", "[ft]", "[ft]", "[ft/s TAS]", "[g]", "[g]", "[g]", "[s]",
-                   "[g]", "[g]");
+  TextTable table = model_table();
+  table.column({"H", "ft", "{:.2f}", 8})
+      .column({"U_ds", "ft/s TAS", "{:.4f}", 11})
+      .column({"peak|dn|", "g", "{:.5f}", 10})
+      .column({"dn_max", "g", "{:.5f}", 10})
+      .column({"dn_min", "g", "{:.5f}", 10})
+      .column({"t_peak", "s", "{:.4f}", 8})
+      .column({"1+|dn|", "g", "{:.5f}", 9})
+      .column({"1-|dn|", "g", "{:.5f}", 9});
   for (const TunedGustRow& row : r.rows) {
     const double p = row.response.peak_abs_g();
-    t += fmt::format(
-        "{:>6} {:>7} {:>9} {:>8.2f} {:>11.4f} {:>10.5f} {:>10.5f} {:>10.5f} {:>8.4f} "
-        "{:>9.5f} {:>9.5f}\n",
-        row.spec.number, row.spec.number == 4 ? fmt::format("{:g}", row.spec.lag_per_s) : "-",
-        station_label(row.station_name, row.station_ft), row.critical_h_ft, row.u_ds_tas_ftps, p,
-        row.response.dn_max_g, row.response.dn_min_g, row.response.t_peak_s(), 1 + p, 1 - p);
+    auto cells = model_cells(row.spec, row.station_name, row.station_ft);
+    cells.insert(cells.end(), {row.critical_h_ft, row.u_ds_tas_ftps, p, row.response.dn_max_g,
+                               row.response.dn_min_g, row.response.t_peak_s(), 1 + p, 1 - p});
+    table.add_row(cells);
   }
+  t += table.str();
   for (const auto& n : r.notes) t += "# note: " + n + "\n";
   return t;
-}
-
-nlohmann::json tuned_json(const TunedGustResult& r) {
-  nlohmann::json out;
-  out["aircraft"] = r.condition.point.aircraft_name;
-  out["condition"] = r.condition.point.condition_name;
-  out["altitude_ft"] = r.condition.altitude_ft;
-  out["true_airspeed_ftps"] = r.condition.point.true_airspeed_ftps;
-  out["speed"] = design_speed_name(r.condition.speed);
-  out["u_ref_eas_ftps"] = r.u_ref_eas_ftps;
-  out["fg"] = r.fg;
-  out["fg_source"] = r.condition.fg_source;
-  out["sigma"] = r.condition.density_ratio;
-  out["rows"] = nlohmann::json::array();
-  for (const TunedGustRow& row : r.rows) {
-    const double p = row.response.peak_abs_g();
-    out["rows"].push_back({{"model", row.spec.number},
-                           {"lag_per_s", lag_json(row.spec)},
-                           {"station_ft", row.station_ft},
-                           {"station", row.station_name},
-                           {"critical_h_ft", row.critical_h_ft},
-                           {"u_ds_tas_ftps", row.u_ds_tas_ftps},
-                           {"peak_abs_g", p},
-                           {"dn_max_g", row.response.dn_max_g},
-                           {"dn_min_g", row.response.dn_min_g},
-                           {"t_peak_s", row.response.t_peak_s()},
-                           {"n_max_g", 1 + p},
-                           {"n_min_g", 1 - p}});
-  }
-  out["curves"] = nlohmann::json::array();
-  for (const TunedGustCurve& c : r.curves) {
-    out["curves"].push_back({{"model", c.spec.number},
-                             {"lag_per_s", lag_json(c.spec)},
-                             {"station_ft", c.station_ft},
-                             {"h_ft", c.h_ft},
-                             {"peak_abs_g", c.peak_abs_g}});
-  }
-  out["notes"] = r.notes;
-  return out;
-}
-
-nlohmann::json optional_json(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
 std::string turbulence_text(const TurbulenceLoadsResult& r) {
@@ -139,53 +123,21 @@ std::string turbulence_text(const TurbulenceLoadsResult& r) {
       r.dt_s ? fmt::format("discrete model, h = {} s", *r.dt_s) : std::string("continuous model"),
       r.u_sigma_ref_tas_ftps ? fmt::format("{} ft/s TAS", *r.u_sigma_ref_tas_ftps)
                              : std::string("none"));
-  constexpr const char* kRow = "{:>6} {:>7} {:>9} {:>12} {:>9} {:>11} {:>10} {:>12}\n";
-  t += fmt::format(kRow, "model", "L", "station", "A-bar", "N0", "U_sigma", "design dn",
-                   "A-bar at 2fc");
-  t += fmt::format(kRow, "", "[1/s]", "[ft]", "[g/(ft/s)]", "[Hz]", "[ft/s TAS]", "[g]",
-                   "[g/(ft/s)]");
-  auto opt = [](const std::optional<double>& v, const char* f) {
-    return v ? fmt::format(fmt::runtime(f), *v) : std::string("-");
-  };
+  TextTable table = model_table();
+  table.column({"A-bar", "g/(ft/s)", "{:.7f}", 12})
+      .column({"N0", "Hz", "{:.4f}", 9})
+      .column({"U_sigma", "ft/s TAS", "{:.3f}", 11})
+      .column({"design dn", "g", "{:.5f}", 10})
+      .column({"A-bar at 2fc", "g/(ft/s)", "{:.7f}", 12});
   for (const TurbulenceLoadsRow& row : r.rows) {
-    t += fmt::format("{:>6} {:>7} {:>9} {:>12.7f} {:>9} {:>11} {:>10} {:>12}\n", row.spec.number,
-                     row.spec.number == 4 ? fmt::format("{:g}", row.spec.lag_per_s) : "-",
-                     station_label(row.station_name, row.station_ft), row.a_bar_g_per_ftps,
-                     opt(row.n0_hz, "{:.4f}"), opt(row.u_sigma_tas_ftps, "{:.3f}"),
-                     opt(row.design_dn_g, "{:.5f}"),
-                     opt(row.a_bar_at_twice_cutoff_g_per_ftps, "{:.7f}"));
+    auto cells = model_cells(row.spec, row.station_name, row.station_ft);
+    cells.insert(cells.end(), {row.a_bar_g_per_ftps, row.n0_hz, row.u_sigma_tas_ftps,
+                               row.design_dn_g, row.a_bar_at_twice_cutoff_g_per_ftps});
+    table.add_row(cells);
   }
+  t += table.str();
   for (const auto& n : r.notes) t += "# note: " + n + "\n";
   return t;
-}
-
-nlohmann::json turbulence_json(const TurbulenceLoadsResult& r) {
-  nlohmann::json out;
-  out["aircraft"] = r.condition.point.aircraft_name;
-  out["condition"] = r.condition.point.condition_name;
-  out["altitude_ft"] = r.condition.altitude_ft;
-  out["speed"] = design_speed_name(r.condition.speed);
-  out["fg"] = optional_json(r.condition.fg);
-  out["fg_source"] = r.condition.fg_source;
-  out["scale_ft"] = r.scale_ft;
-  out["max_frequency_hz"] = optional_json(r.max_frequency_hz);
-  out["dt_s"] = optional_json(r.dt_s);
-  out["u_sigma_ref_tas_ftps"] = optional_json(r.u_sigma_ref_tas_ftps);
-  out["rows"] = nlohmann::json::array();
-  for (const TurbulenceLoadsRow& row : r.rows) {
-    out["rows"].push_back({{"model", row.spec.number},
-                           {"lag_per_s", lag_json(row.spec)},
-                           {"station_ft", row.station_ft},
-                           {"station", row.station_name},
-                           {"a_bar_g_per_ftps", row.a_bar_g_per_ftps},
-                           {"n0_hz", optional_json(row.n0_hz)},
-                           {"u_sigma_tas_ftps", optional_json(row.u_sigma_tas_ftps)},
-                           {"design_dn_g", optional_json(row.design_dn_g)},
-                           {"a_bar_at_twice_cutoff_g_per_ftps",
-                            optional_json(row.a_bar_at_twice_cutoff_g_per_ftps)}});
-  }
-  out["notes"] = r.notes;
-  return out;
 }
 
 }  // namespace
@@ -210,12 +162,7 @@ Command register_tuned_gust_command(CLI::App& app, Context& ctx) {
                   "FILE.svg/.png/.pdf (gnuplot)");
   return {
       cmd, [&ctx, o, h_range, out, plot] {
-        TunedGustRequest request;
-        request.condition = ctx.condition(o->condition);
-        request.models = o->models.specs(ctx);
-        request.stations = o->stations;
-        request.speed = parse_design_speed(o->speed);
-        request.fg = o->fg;
+        auto request = certification_request<TunedGustRequest>(ctx, *o);
         request.h_min_ft = h_range->first;
         request.h_max_ft = h_range->second;
         const TunedGustResult r = tuned_gust(ctx.aircraft(), request);
@@ -228,7 +175,7 @@ Command register_tuned_gust_command(CLI::App& app, Context& ctx) {
           }
           plot_if_asked(ctx, *plot, chart);
         }
-        write_result(ctx, *out, ctx.json() ? tuned_json(r).dump(2) + "\n" : tuned_text(r),
+        write_result(ctx, *out, ctx.json() ? to_json(r) + "\n" : tuned_text(r),
                      fmt::format("{} row(s)", r.rows.size()));
       }};
 }
@@ -257,40 +204,34 @@ Command register_turbulence_loads_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--plot", *plot,
                   "also draw |H(jw)|^2 Phi(w) of the continuous models (where A-bar comes from) "
                   "up to the cut-off (25 Hz without one) to FILE.svg/.png/.pdf (gnuplot)");
-  return {
-      cmd, [&ctx, o, scale, cutoff, dt, out, plot] {
-        TurbulenceLoadsRequest request;
-        request.condition = ctx.condition(o->condition);
-        request.models = o->models.specs(ctx);
-        request.stations = o->stations;
-        request.speed = parse_design_speed(o->speed);
-        request.fg = o->fg;
-        request.scale_ft = *scale;
-        request.dt_s = *dt;
-        if (*cutoff == "none") {
-          request.max_frequency_hz.reset();
-        } else {
-          request.max_frequency_hz = parse_finite_double(*cutoff);
-        }
-        const TurbulenceLoadsResult r = turbulence_loads(ctx.aircraft(), request);
-        if (!plot->empty()) {
-          XYChart chart{"Circular frequency w, rad/s",
-                        "|H(jw)|^2 Phi(w), g^2/(ft/s)^2 per rad/s",
-                        true,
-                        true,
-                        {}};
-          for (const TurbulenceLoadsRow& row : r.rows) {
-            const TurbulenceIntegrand f =
-                turbulence_integrand(ctx.aircraft(), request.condition, row.spec, row.station_ft,
-                                     r.scale_ft, r.max_frequency_hz.value_or(25.0));
-            chart.series.push_back({series_label(row.spec, row.station_name, row.station_ft),
-                                    f.omega_rad_per_s, f.value});
-          }
-          plot_if_asked(ctx, *plot, chart);
-        }
-        write_result(ctx, *out, ctx.json() ? turbulence_json(r).dump(2) + "\n" : turbulence_text(r),
-                     fmt::format("{} row(s)", r.rows.size()));
-      }};
+  return {cmd, [&ctx, o, scale, cutoff, dt, out, plot] {
+            auto request = certification_request<TurbulenceLoadsRequest>(ctx, *o);
+            request.scale_ft = *scale;
+            request.dt_s = *dt;
+            if (*cutoff == "none") {
+              request.max_frequency_hz.reset();
+            } else {
+              request.max_frequency_hz = parse_finite_double(*cutoff);
+            }
+            const TurbulenceLoadsResult r = turbulence_loads(ctx.aircraft(), request);
+            if (!plot->empty()) {
+              XYChart chart{"Circular frequency w, rad/s",
+                            "|H(jw)|^2 Phi(w), g^2/(ft/s)^2 per rad/s",
+                            true,
+                            true,
+                            {}};
+              for (const TurbulenceLoadsRow& row : r.rows) {
+                const TurbulenceIntegrand f = turbulence_integrand(
+                    ctx.aircraft(), request.condition, row.spec, row.station_ft, r.scale_ft,
+                    r.max_frequency_hz.value_or(25.0));
+                chart.series.push_back({series_label(row.spec, row.station_name, row.station_ft),
+                                        f.omega_rad_per_s, f.value});
+              }
+              plot_if_asked(ctx, *plot, chart);
+            }
+            write_result(ctx, *out, ctx.json() ? to_json(r) + "\n" : turbulence_text(r),
+                         fmt::format("{} row(s)", r.rows.size()));
+          }};
 }
 
 }  // namespace gustload::cli

@@ -3,12 +3,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "gustload/errors.hpp"
 #include "gustload/hazard.hpp"
+#include "gustload/result_json.hpp"
 #include "study_options.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -23,36 +24,28 @@ struct HazardCliOptions {
   bool stations_given = false, grid_given = false;  // --station; --from, --to or --step-ft
 };
 
-nlohmann::json row_json(const HazardRow& r) {
-  nlohmann::json j = {{"model", r.spec.number},
-                      {"lag_per_s", lag_json(r.spec)},
-                      {"station_ft", r.station_ft},
-                      {"station", r.station_name},
-                      {"rms_max_g", json_or_null(r.rms_max_g)},
-                      {"t_rms_max_s", json_or_null(r.t_rms_max_s)},
-                      {"window_max_g", json_or_null(r.window_max_g)},
-                      {"window_min_g", json_or_null(r.window_min_g)},
-                      {"peak_abs_g", r.peak_abs_g},
-                      {"t_peak_s", r.t_peak_s}};
-  if (r.severity) j["severity"] = *r.severity;
-  return j;
-}
-
 std::string rows_text(const std::vector<HazardRow>& rows) {
-  std::string out =
-      fmt::format("{:<22} {:>12} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}  {}\n", "model",
-                  "station [ft]", "rms_max [g]", "t_rms_max [s]", "win_max [g]", "win_min [g]",
-                  "peak|dn| [g]", "t_peak [s]", "severity");
+  using Align = TextTable::Align;
+  TextTable t(TextTable::Units::in_header);
+  t.column({"model", "", "", 22, Align::left})
+      .column({"station", "ft", "", 12})
+      .column({"rms_max", "g", "{:.5f}", 12})
+      .column({"t_rms_max", "s", "{:.6g}", 12})
+      .column({"win_max", "g", "{:.5f}", 12})
+      .column({"win_min", "g", "{:.5f}", 12})
+      .column({"peak|dn|", "g", "{:.5f}", 12})
+      .column({"t_peak", "s", "{:.6g}", 10})
+      .column({"severity", "", "", 0, Align::left, 2});
   for (const HazardRow& r : rows) {
     const std::string station = r.station_name.empty()
                                     ? fmt::format("{}", r.station_ft)
                                     : fmt::format("{} {}", r.station_name, r.station_ft);
-    out += fmt::format(
-        "{:<22} {:>12} {:>12.5f} {:>12.6g} {:>12.5f} {:>12.5f} {:>12.5f} {:>10.6g}  {}\n",
-        r.spec.label(), station, r.rms_max_g, r.t_rms_max_s, r.window_max_g, r.window_min_g,
-        r.peak_abs_g, r.t_peak_s, r.severity.value_or("-"));
+    const std::optional<double> t_rms_max =
+        std::isnan(r.rms_max_g) ? std::nullopt : std::optional(r.t_rms_max_s);
+    t.add_row({r.spec.label(), station, r.rms_max_g, t_rms_max, r.window_max_g, r.window_min_g,
+               r.peak_abs_g, r.t_peak_s, r.severity.value_or("-")});
   }
-  return out;
+  return t.str();
 }
 
 void run_hazard(const Context& ctx, const HazardCliOptions& o) {
@@ -74,7 +67,7 @@ void run_hazard(const Context& ctx, const HazardCliOptions& o) {
       o.cabin ? std::optional(cabin_grid(ctx, o.cabin_grid)) : std::nullopt;
   const StudyResult r = run_study(ctx.aircraft(), request);
   ctx.warn(r.warnings);
-  nlohmann::json j;
+  std::string json;
   auto header = [&](double window_s, std::size_t samples) {
     return fmt::format(
         "# gustload hazard: {} {}, wind {}, h = {} s; trailing window {} s ({} samples); dn "
@@ -86,12 +79,7 @@ void run_hazard(const Context& ctx, const HazardCliOptions& o) {
   std::string summary;
   if (grid) {
     const CabinHazard c = cabin_hazard(r, *grid, options);
-    j["window_s"] = c.result.window_s;
-    j["cabin"] = {{"from_ft", grid->from_ft}, {"to_ft", grid->to_ft}, {"step_ft", grid->step_ft}};
-    j["rows"] = nlohmann::json::array();
-    for (const auto& row : c.result.rows) j["rows"].push_back(row_json(row));
-    j["worst"] = nlohmann::json::array();
-    for (const auto& row : c.worst) j["worst"].push_back(row_json(row));
+    json = to_json(r, *grid, c);
     text = header(c.result.window_s, c.result.window_samples);
     text += "\nworst zone per model (largest rms_max along the cabin):\n" + rows_text(c.worst);
     text += fmt::format("\nalong the cabin ({} .. {} ft every {} ft):\n", grid->from_ft,
@@ -102,24 +90,11 @@ void run_hazard(const Context& ctx, const HazardCliOptions& o) {
                           c.result.window_s);
   } else {
     const HazardResult h = hazard(r, options);
-    j["window_s"] = h.window_s;
-    j["rows"] = nlohmann::json::array();
-    j["t_s"] = h.t_s;
-    j["rolling_rms_g"] = nlohmann::json::array();
-    for (const auto& row : h.rows) {
-      j["rows"].push_back(row_json(row));
-      nlohmann::json series = nlohmann::json::array();
-      for (double v : row.rolling_rms_g) series.push_back(json_or_null(v));
-      j["rolling_rms_g"].push_back(std::move(series));
-    }
+    json = to_json(r, h);
     text = header(h.window_s, h.window_samples) + rows_text(h.rows);
     summary = fmt::format("{} series, window {} s", h.rows.size(), h.window_s);
   }
-  j["aircraft"] = r.point.aircraft_name;
-  j["condition"] = r.point.condition_name;
-  j["dt_s"] = r.dt_s;
-  write_result(ctx, o.out, ctx.json() ? j.dump() + "\n" : text, summary,
-               input_files({request.wind}));
+  write_result(ctx, o.out, ctx.json() ? json + "\n" : text, summary, input_files({request.wind}));
 }
 
 }  // namespace

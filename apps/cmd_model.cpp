@@ -51,7 +51,7 @@ std::string complex_text(const std::vector<Complex>& v, const char* unit) {
 nlohmann::json model_json(const ModelSummary& s) {
   const ModelCoefficients& c = s.coefficients;
   const auto& u = s.eta_units;
-  return {{"model", s.spec.number},
+  return {{"model", model_number(s.spec.kind)},
           {"lag_per_s", lag_json(s.spec)},
           {"gravity", s.spec.include_gravity},
           {"condition", s.condition},

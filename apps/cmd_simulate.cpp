@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "gustload/study.hpp"
 #include "study_options.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 
@@ -19,21 +20,25 @@ Command register_simulate_command(CLI::App& app, Context& ctx) {
             if (ctx.json()) {  // one JSON object: built whole
               const StudyResult r = run_study(ctx.aircraft(), request);
               ctx.warn(r.warnings);
-              write_result(
-                  ctx, *out, study_json(r),
-                  fmt::format("{} samples (h = {} s, {} .. {} s) x {} series, JSON", r.t_s.size(),
-                              r.dt_s, r.t_s.front(), r.t_s.back(), r.series.size()),
-                  input_files({request.wind}));
+              const int decimals = time_decimals(r.dt_s, r.t_s.front());
+              write_result(ctx, *out, study_json(r),
+                           fmt::format("{} samples (h = {} s, {} .. {} s) x {} series, JSON",
+                                       r.t_s.size(), r.dt_s, time_text(r.t_s.front(), decimals),
+                                       time_text(r.t_s.back(), decimals), r.series.size()),
+                           input_files({request.wind}));
               return;
             }
             StudyStream stream(ctx.aircraft(), request);  // CSV: written as it is computed
             const StudyResult& setup = stream.setup();
             ctx.warn(setup.warnings);
-            write_study_csv(ctx, *out, stream,
-                            fmt::format("{} samples (h = {} s, {} .. {} s) x {} series, CSV",
-                                        stream.samples(), setup.dt_s, stream.time_s(0),
-                                        stream.time_s(stream.samples() - 1), setup.series.size()),
-                            input_files({request.wind}));
+            const int decimals = time_decimals(setup.dt_s, stream.time_s(0));
+            write_study_csv(
+                ctx, *out, stream,
+                fmt::format("{} samples (h = {} s, {} .. {} s) x {} series, CSV", stream.samples(),
+                            setup.dt_s, time_text(stream.time_s(0), decimals),
+                            time_text(stream.time_s(stream.samples() - 1), decimals),
+                            setup.series.size()),
+                input_files({request.wind}));
           }};
 }
 

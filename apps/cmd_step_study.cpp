@@ -15,6 +15,7 @@
 #include "gustload/output_file.hpp"
 #include "report_common.hpp"
 #include "study_options.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -27,17 +28,18 @@ struct StepStudyArgs {
 
 // The values the paper's text gives for Fig. 12 (centre station), by model/lag: (g, t s).
 std::optional<std::pair<double, double>> paper_value(const ModelSpec& spec) {
-  switch (spec.number) {
-    case 1:
-    case 2:
+  switch (spec.kind) {
+    case ModelKind::gust_point:
+    case ModelKind::pitch_penetration:
       return std::pair{0.23, 0.06};
-    case 3:
+    case ModelKind::full_penetration:
       return std::pair{-0.35, 0.04};
-    default:
+    case ModelKind::lagged_penetration:
       if (spec.lag_per_s == 200.0) return std::pair{-0.10, 0.06};
       if (spec.lag_per_s == 20.0) return std::pair{0.12, 0.06};
-      return std::nullopt;
+      break;
   }
+  return std::nullopt;
 }
 
 void run_step_study(const Context& ctx, const StepStudyArgs& args) {
@@ -80,19 +82,24 @@ void run_step_study(const Context& ctx, const StepStudyArgs& args) {
       "g), short period wn = {:.3f} rad/s, zeta = {:.3f}\n\n",
       r.point.density_slugft3, r.point.true_airspeed_ftps, c.K_g_s_per_ft, c.K_g_s_per_ft * 9.84,
       sp.natural_frequency_rad_per_s, sp.damping_ratio);
-  t += fmt::format("  {:<22} {:>10} {:>10}   {:<19} {:>19} {:>19} {:>19}\n", "model", "dn(0.04s)",
-                   "dn(0.06s)", "paper (centre)", "centre max/min", "forward max/min",
-                   "aft max/min");
-  t += fmt::format("  {:<22} {:>10} {:>10}   {:<19} {:>19} {:>19} {:>19}\n", "", "[g]", "[g]", "",
-                   "[g]", "[g]", "[g]");
+  using Align = TextTable::Align;
+  TextTable table(TextTable::Units::row, "  ");
+  table.column({"model", "", "", 22, Align::left})
+      .column({"dn(0.04s)", "g", "{:+.4f}", 10})
+      .column({"dn(0.06s)", "g", "{:+.4f}", 10})
+      .column({"paper (centre)", "", "", 19, Align::left, 3})
+      .column({"centre max/min", "g", "", 19})
+      .column({"forward max/min", "g", "", 19})
+      .column({"aft max/min", "g", "", 19});
   for (std::size_t m = 0; m < r.discrete.size(); ++m) {
     const ModelSpec& spec = r.discrete[m].spec;
     const auto& cg = r.series[m * 3].dn_g;
     const auto paper = paper_value(spec);
-    t += fmt::format("  {:<22} {:>+10.4f} {:>+10.4f}   {:<19}", spec.label(), cg[2], cg[3],
-                     paper ? fmt::format("{:+.2f} g at {} s", paper->first, paper->second) : "-");
+    std::vector<TextTable::Cell> cells{
+        spec.label(), cg[2], cg[3],
+        paper ? fmt::format("{:+.2f} g at {} s", paper->first, paper->second) : "-"};
     nlohmann::json row{
-        {"model", spec.number},
+        {"model", model_number(spec.kind)},
         {"lag_per_s", lag_json(spec)},
         {"dn_at_0_04_s_g", cg[2]},
         {"dn_at_0_06_s_g", cg[3]},
@@ -100,13 +107,14 @@ void run_step_study(const Context& ctx, const StepStudyArgs& args) {
         {"paper_t_s", paper ? nlohmann::json(paper->second) : nlohmann::json(nullptr)}};
     for (std::size_t s = 0; s < 3; ++s) {
       const LoadStatistics st = load_statistics(r.series[m * 3 + s].dn_g);
-      t += fmt::format(" {:>+9.3f}/{:<+9.3f}", st.max_g, st.min_g);
+      cells.emplace_back(fmt::format("{:>+9.3f}/{:<+9.3f}", st.max_g, st.min_g));
       row[r.series[m * 3 + s].station_name + "_max_g"] = st.max_g;
       row[r.series[m * 3 + s].station_name + "_min_g"] = st.min_g;
     }
-    t += "\n";
+    table.add_row(cells);
     rows.push_back(std::move(row));
   }
+  t += table.str();
   t += "\n  loads in g, positive down; stations fwd d = +65.21 ft, aft d = -52.89 ft from the "
        "c.g.\n";
   ctx.confirm(fmt::format("wrote {} ({} samples x {} series, CSV with units in the header)",

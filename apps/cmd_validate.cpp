@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "gustload/result_json.hpp"
 #include "gustload/validation.hpp"
 #include "study_options.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -63,8 +65,8 @@ std::string station_title(const FlightChannel& ch) {
 }
 
 std::string spec_title(const ModelSpec& s) {
-  std::string t =
-      s.number == 4 ? fmt::format("Model 4 L={}", s.lag_per_s) : fmt::format("Model {}", s.number);
+  std::string t = s.has_lag() ? fmt::format("Model 4 L={}", s.lag_per_s)
+                              : fmt::format("Model {}", model_number(s.kind));
   return s.include_gravity ? t + " +grav" : t;
 }
 
@@ -109,61 +111,38 @@ std::string validate_text(const ValidationProblem& p, const std::vector<ModelSpe
   for (const auto& b : blocks) {
     out += fmt::format("\n{}, {}\n", b.title, b.unit);
     for (std::size_t w = 0; w < wins.size(); ++w) {
-      out += fmt::format("{:<{}}", "Fuselage station", station_width);
-      for (const auto& s : specs) out += fmt::format("{:>{}}", spec_title(s), col_width);
+      // Table 4's layout: stations down, models across, the window centred under the header.
+      TextTable table;
+      table.column(
+          {"Fuselage station", "", "", static_cast<int>(station_width), TextTable::Align::left});
+      for (const auto& s : specs) {
+        table.column(
+            {spec_title(s), "", "{:.4f}", static_cast<int>(col_width), TextTable::Align::right, 0});
+      }
+      out += table.header();
       out +=
-          fmt::format("\n{:^{}}\n",
+          fmt::format("{:^{}}\n",
                       fmt::format("{} {}-{} s ({} samples)", p.point().condition_name,
                                   wins[w].start_s, wins[w].end_s, row_at(0, 0, w).metrics.samples),
                       station_width + col_width * specs.size());
       for (std::size_t c = 0; c < chans.size(); ++c) {
-        out += fmt::format("{:<{}}", station_title(chans[c]), station_width);
+        std::vector<TextTable::Cell> cells{station_title(chans[c])};
         for (std::size_t s = 0; s < specs.size(); ++s) {
-          const double v = row_at(s, c, w).metrics.value(b.metric);
-          out += std::isfinite(v) ? fmt::format("{:>{}.4f}", v, col_width)
-                                  : fmt::format("{:>{}}", "-", col_width);
+          cells.emplace_back(row_at(s, c, w).metrics.value(b.metric));
         }
-        out += "\n";
+        table.add_row(cells);
       }
+      out += table.rows();
     }
   }
   return out;
-}
-
-std::string validate_json(const ValidationProblem& p, const std::vector<ValidationRow>& rows) {
-  nlohmann::json j;
-  j["aircraft"] = p.point().aircraft_name;
-  j["condition"] = p.point().condition_name;
-  j["wind"] = p.wind().description;
-  j["flight"] = p.flight().path;
-  j["dt_s"] = p.wind().dt_s;
-  j["time_offset_s"] = p.time_offset_s();
-  j["remove_mean"] = p.remove_mean();
-  j["synthetic_data"] = p.synthetic_data();
-  j["rows"] = nlohmann::json::array();
-  for (const auto& r : rows) {
-    j["rows"].push_back({{"model", r.spec.number},
-                         {"lag_per_s", lag_json(r.spec)},
-                         {"gravity", r.spec.include_gravity},
-                         {"station", r.channel.station},
-                         {"station_ft", r.channel.station_ft},
-                         {"column", r.channel.column},
-                         {"window_s", {r.window.start_s, r.window.end_s}},
-                         {"samples", r.metrics.samples},
-                         {"rms_g", json_or_null(r.metrics.rms_g)},
-                         {"sigma_g", json_or_null(r.metrics.sigma_g)},
-                         {"peak_g", json_or_null(r.metrics.peak_g)},
-                         {"corr", json_or_null(r.metrics.corr)},
-                         {"bias_g", json_or_null(r.metrics.bias_g)}});
-  }
-  return j.dump(2) + "\n";
 }
 
 void run_validate(const Context& ctx, const ValidateOptions& o) {
   const auto specs = o.models.specs(ctx);
   const ValidationProblem p = build_problem(ctx, o);
   const auto rows = validate(p, specs);
-  write_result(ctx, o.out, ctx.json() ? validate_json(p, rows) : validate_text(p, specs, rows),
+  write_result(ctx, o.out, ctx.json() ? to_json(p, rows) + "\n" : validate_text(p, specs, rows),
                fmt::format("{} rows: models x stations x windows", rows.size()), inputs_of(o));
 }
 

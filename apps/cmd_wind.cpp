@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "gustload/wind.hpp"
+#include "text_table.hpp"
 
 namespace gustload::cli {
 namespace {
@@ -46,10 +47,12 @@ void run_wind(const Context& ctx, const WindOptions& o) {
   } else {
     body = wind_csv(w, wc.true_airspeed_ftps);
   }
-  write_result(ctx, o.out, body,
-               fmt::format("{} samples, h = {} s, t = {} .. {} s", w.wg_ftps.size(), w.dt_s, w.t0_s,
-                           w.time_s(w.wg_ftps.size() - 1)),
-               input_files({spec}));
+  write_result(
+      ctx, o.out, body,
+      fmt::format("{} samples, h = {} s, t = {} .. {} s", w.wg_ftps.size(), w.dt_s,
+                  time_text(w.t0_s, time_decimals(w.dt_s, w.t0_s)),
+                  time_text(w.time_s(w.wg_ftps.size() - 1), time_decimals(w.dt_s, w.t0_s))),
+      input_files({spec}));
 }
 
 }  // namespace

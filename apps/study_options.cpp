@@ -115,8 +115,8 @@ std::optional<ValidationStudy> validation_study(const FlightOptions& o,
 }
 
 std::string series_column(const StudySeries& s) {
-  std::string model = s.spec.number == 4 ? fmt::format("m4_L{}", s.spec.lag_per_s)
-                                         : fmt::format("m{}", s.spec.number);
+  std::string model = s.spec.has_lag() ? fmt::format("m4_L{}", s.spec.lag_per_s)
+                                       : fmt::format("m{}", model_number(s.spec.kind));
   if (s.spec.include_gravity) model += "_grav";
   const std::string station =
       s.station_name.empty() ? fmt::format("d{:+}ft", s.station_ft) : s.station_name;
@@ -194,7 +194,7 @@ std::string study_json(const StudyResult& r) {
   out["wg_ftps"] = r.wg_ftps;
   out["series"] = nlohmann::json::array();
   for (const auto& s : r.series) {
-    out["series"].push_back({{"model", s.spec.number},
+    out["series"].push_back({{"model", model_number(s.spec.kind)},
                              {"lag_per_s", lag_json(s.spec)},
                              {"gravity", s.spec.include_gravity},
                              {"station_ft", s.station_ft},

@@ -10,14 +10,43 @@
 
 namespace gustload {
 
-ModelSpec ModelSpec::make(int number, double lag_per_s, bool include_gravity) {
-  if (number < 1 || number > 4) {
-    throw InputError(fmt::format("unknown model {}: the family has models 1, 2, 3 and 4", number));
+ModelKind model_kind_from_number(int number) {
+  switch (number) {
+    case 1:
+      return ModelKind::gust_point;
+    case 2:
+      return ModelKind::pitch_penetration;
+    case 3:
+      return ModelKind::full_penetration;
+    case 4:
+      return ModelKind::lagged_penetration;
+    default:
+      throw InputError(
+          fmt::format("unknown model {}: the family has models 1, 2, 3 and 4", number));
   }
+}
+
+int model_number(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::gust_point:
+      return 1;
+    case ModelKind::pitch_penetration:
+      return 2;
+    case ModelKind::full_penetration:
+      return 3;
+    case ModelKind::lagged_penetration:
+      return 4;
+  }
+  GUSTLOAD_ASSERT(false, "a ModelKind outside the enumeration");
+  return 0;
+}
+
+ModelSpec ModelSpec::make(ModelKind kind, double lag_per_s, bool include_gravity) {
   ModelSpec spec;
-  spec.number = number;
+  spec.kind = kind;
   spec.include_gravity = include_gravity;
-  if (number == 4) {
+  spec.lag_per_s = spec.effective_lag_per_s();
+  if (spec.has_lag()) {
     try {
       spec.lag_per_s = check_quantity(Quantity::lag, lag_per_s);
     } catch (const InputError& e) {
@@ -26,26 +55,30 @@ ModelSpec ModelSpec::make(int number, double lag_per_s, bool include_gravity) {
           "model 3)",
           e.what()));
     }
-  } else {
-    spec.lag_per_s = number == 1 ? 0.0 : std::numeric_limits<double>::infinity();
   }
   return spec;
 }
 
+ModelSpec ModelSpec::make(int number, double lag_per_s, bool include_gravity) {
+  return make(model_kind_from_number(number), lag_per_s, include_gravity);
+}
+
 double ModelSpec::effective_lag_per_s() const {
-  switch (number) {
-    case 1:
+  switch (kind) {
+    case ModelKind::gust_point:
       return 0.0;
-    case 4:
+    case ModelKind::lagged_penetration:
       return lag_per_s;
-    default:
-      return std::numeric_limits<double>::infinity();
+    case ModelKind::pitch_penetration:
+    case ModelKind::full_penetration:
+      break;
   }
+  return std::numeric_limits<double>::infinity();
 }
 
 std::string ModelSpec::label() const {
-  std::string s = number == 4 ? fmt::format("model 4 (L = {:g} 1/s)", lag_per_s)
-                              : fmt::format("model {}", number);
+  std::string s = has_lag() ? fmt::format("model 4 (L = {:g} 1/s)", lag_per_s)
+                            : fmt::format("model {}", model_number(kind));
   if (include_gravity) s += " with gravity";
   return s;
 }
@@ -119,24 +152,22 @@ ModelCoefficients model_coefficients(const FlightPoint& p, const ModelSpec& spec
       r * (CMq / CLa - CMa / CLa * (CLq / CLa + two_mu)),
       r * t_ratio * (CMq / CLa * (CLad / CLa + two_mu) - CMad / CLa * (CLq / CLa + two_mu))};
   Numerator n{};
-  switch (spec.number) {
-    case 1:
+  switch (spec.kind) {
+    case ModelKind::gust_point:
       n = point;
       break;
-    case 2:
+    case ModelKind::pitch_penetration:
       n = pitch;
       break;
-    case 3:
+    case ModelKind::full_penetration:
       n = full;
       break;
-    case 4: {
+    case ModelKind::lagged_penetration: {
       const double L = spec.lag_per_s;
       n = {point.eta1 + L * full.eta1, point.eta2 + L * full.eta2, point.eta3 + L * full.eta3,
            point.eta2pp + L * full.eta2pp, point.eta3pp + L * full.eta3pp};
       break;
     }
-    default:
-      GUSTLOAD_ASSERT(false, "model number outside 1-4 passed ModelSpec::make");
   }
   c.eta1 = n.eta1;
   c.eta2 = n.eta2;
@@ -189,29 +220,27 @@ StationTransferFunction closed_form_transfer_function(const ModelCoefficients& c
   const auto [p1, p2] = quadratic_roots(c.lambda1_per_s, c.lambda0_per_s2);
   StationTransferFunction H;
   H.poles = {p1, p2};
-  switch (c.spec.number) {
-    case 1:  // K (eta3' s^2 + eta2' s + eta1) / quad
+  switch (c.spec.kind) {
+    case ModelKind::gust_point:  // K (eta3' s^2 + eta2' s + eta1) / quad
       H.numerator_cg = Polynomial({K * c.eta1, K * c.eta2, K * c.eta3});
       H.numerator_per_ft = Polynomial({0.0, per_ft * c.eta2pp, per_ft * c.eta3pp});
       break;
-    case 2:
-    case 3:  // K (eta3' s^3 + eta2' s^2 + eta1 s) / quad
+    case ModelKind::pitch_penetration:
+    case ModelKind::full_penetration:  // K (eta3' s^3 + eta2' s^2 + eta1 s) / quad
       H.numerator_cg = Polynomial({0.0, K * c.eta1, K * c.eta2, K * c.eta3});
       H.numerator_per_ft = Polynomial({0.0, 0.0, per_ft * c.eta2pp, per_ft * c.eta3pp});
       break;
-    case 4:  // K s (eta3' s^2 + eta2' s + eta1) / ((s + L) quad)
+    case ModelKind::lagged_penetration:  // K s (eta3' s^2 + eta2' s + eta1) / ((s + L) quad)
       H.numerator_cg = Polynomial({0.0, K * c.eta1, K * c.eta2, K * c.eta3});
       H.numerator_per_ft = Polynomial({0.0, 0.0, per_ft * c.eta2pp, per_ft * c.eta3pp});
       H.poles.push_back(Complex(-c.spec.lag_per_s));
       break;
-    default:
-      GUSTLOAD_ASSERT(false, "model number outside 1-4");
   }
   return H;
 }
 
 StabilityReport check_stability(const FlightPoint& point) {
-  const ModelCoefficients c = model_coefficients(point, ModelSpec::make(1));
+  const ModelCoefficients c = model_coefficients(point, ModelSpec::make(ModelKind::gust_point));
   StabilityReport r{short_period(c), {}};
   const auto& d = point.derivatives;
   if (!(c.lambda0_per_s2 > 0.0)) {
@@ -243,7 +272,8 @@ std::vector<ConditionSummary> condition_summary(const Aircraft& aircraft) {
     ConditionSummary row;
     row.condition = c;
     row.point = resolve(aircraft, c);
-    const ModelCoefficients m = model_coefficients(row.point, ModelSpec::make(1));
+    const ModelCoefficients m =
+        model_coefficients(row.point, ModelSpec::make(ModelKind::gust_point));
     row.K_g_s_per_ft = m.K_g_s_per_ft;
     row.mu = m.mu;
     row.short_period = short_period(m);

@@ -8,8 +8,10 @@
 
 namespace gustload {
 
-std::array<const char*, 3> eta_units(int model) {
-  if (model == 2 || model == 3) return {"1/s", "-", "s"};
+std::array<const char*, 3> eta_units(ModelKind kind) {
+  if (kind == ModelKind::pitch_penetration || kind == ModelKind::full_penetration) {
+    return {"1/s", "-", "s"};
+  }
   return {"1/s^2", "1/s", "-"};
 }
 
@@ -22,7 +24,7 @@ ModelSummary describe_model(const FlightPoint& point, const ModelSpec& spec, dou
   s.station_ft = d_ft;
   s.dt_s = dt_s;
   s.coefficients = model_coefficients(point, spec);
-  s.eta_units = eta_units(spec.number);
+  s.eta_units = eta_units(spec.kind);
   s.short_period = short_period(s.coefficients);
   const StationTransferFunction H = model_transfer_function(point, spec);
   s.transfer_function = H.at(d_ft);

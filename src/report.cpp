@@ -262,13 +262,12 @@ json report_data(const ReportStudy& rs, std::string_view command) {
 
   json models = json::array();
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    models.push_back(
-        {{"number", specs[i].number},
-         {"lag_per_s", specs[i].number == 4 ? json(specs[i].lag_per_s) : json(nullptr)},
-         {"gravity", specs[i].include_gravity},
-         {"legend", paper_model_legend(specs[i], LegendText::unicode)},
-         {"label", specs[i].label()},
-         {"anticipation_samples", r.discrete[i].anticipation_samples}});
+    models.push_back({{"number", model_number(specs[i].kind)},
+                      {"lag_per_s", specs[i].has_lag() ? json(specs[i].lag_per_s) : json(nullptr)},
+                      {"gravity", specs[i].include_gravity},
+                      {"legend", paper_model_legend(specs[i], LegendText::unicode)},
+                      {"label", specs[i].label()},
+                      {"anticipation_samples", r.discrete[i].anticipation_samples}});
   }
   data["models"] = models;
   json stations = json::array();
@@ -603,8 +602,8 @@ std::string shortest_decimal(double value) {
 
 std::string paper_model_legend(const ModelSpec& spec, LegendText text) {
   const bool unicode = text == LegendText::unicode;
-  std::string out = fmt::format("Model {}", spec.number);
-  if (spec.number == 4) {
+  std::string out = fmt::format("Model {}", model_number(spec.kind));
+  if (spec.has_lag()) {
     out += fmt::format(", L = {} s{}", shortest_decimal(spec.lag_per_s),
                        unicode ? "\u207b\u00b9" : "^{-1}");
   }

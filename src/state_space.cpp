@@ -13,11 +13,11 @@ namespace gustload {
 StateSpaceModel state_space_model(const FlightPoint& p, const ModelSpec& spec) {
   const DimensionalDerivatives z = dimensional_derivatives(p);
   const double u0 = p.true_airspeed_ftps, g = p.gravity_ftps2;
-  const bool lagged = spec.number == 4;
+  const bool lagged = spec.has_lag();
   const bool gravity = spec.include_gravity;
   // Gust-penetration level per equation (Table 2): 0 none, 1 unlagged (F = 1), 2 lagged.
-  const int plunge_level = spec.number >= 3 ? (lagged ? 2 : 1) : 0;
-  const int pitch_level = spec.number >= 2 ? (lagged ? 2 : 1) : 0;
+  const int plunge_level = spec.penetrates_plunge() ? (lagged ? 2 : 1) : 0;
+  const int pitch_level = spec.penetrates_pitch() ? (lagged ? 2 : 1) : 0;
 
   const int iw = 0, iq = 1;
   const int itheta = gravity ? 2 : -1;

@@ -213,7 +213,7 @@ DiscreteModel discretize(const FlightPoint& point, const ModelSpec& spec, double
 
 PaperDiscreteCoefficients paper_closed_form(const ModelCoefficients& c, double d_ft, double h) {
   check_quantity(Quantity::time_step, h);
-  if (c.spec.number != 4) {
+  if (!c.spec.has_lag()) {
     throw InputError("the closed form of Eqs. 20-29 is written for model 4 (finite L > 0)");
   }
   PaperDiscreteCoefficients p{};

@@ -362,8 +362,9 @@ LagFitResult fit_lag(const ValidationProblem& problem, const LagFitOptions& o) {
   auto f = [&](double u) {
     auto it = seen.find(u);
     if (it != seen.end()) return it->second;
-    const double v =
-        sign * problem.objective(ModelSpec::make(4, lag_of(u), o.include_gravity), o.metric);
+    const double v = sign * problem.objective(ModelSpec::make(ModelKind::lagged_penetration,
+                                                              lag_of(u), o.include_gravity),
+                                              o.metric);
     // A NaN (constant signal, corr undefined) must never win.
     const double safe = std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
     seen.emplace(u, safe);

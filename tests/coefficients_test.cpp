@@ -149,6 +149,62 @@ TEST(ModelSpec, RejectsModel4LagsOutsideTheLagRange) {
   EXPECT_TRUE(std::isinf(ModelSpec::make(3).effective_lag_per_s()));
 }
 
+TEST(ModelKind, PaperNumbersOneToFourConvertBothWays) {
+  // The paper's numbering (Table 2): 1 gust point, 2 pitch, 3 full, 4 lagged penetration.
+  const ModelKind kinds[] = {ModelKind::gust_point, ModelKind::pitch_penetration,
+                             ModelKind::full_penetration, ModelKind::lagged_penetration};
+  for (int n = 1; n <= 4; ++n) {
+    EXPECT_EQ(model_kind_from_number(n), kinds[n - 1]);
+    EXPECT_EQ(model_number(kinds[n - 1]), n);
+    const ModelSpec by_kind = ModelSpec::make(kinds[n - 1], 20.0);
+    const ModelSpec by_number = ModelSpec::make(n, 20.0);
+    EXPECT_EQ(by_kind.kind, by_number.kind);
+    EXPECT_EQ(by_kind.lag_per_s, by_number.lag_per_s);
+    EXPECT_EQ(by_kind.label(), by_number.label());
+  }
+  EXPECT_EQ(ModelSpec::make(ModelKind::lagged_penetration, 20.0).label(), "model 4 (L = 20 1/s)");
+  EXPECT_EQ(ModelSpec::make(ModelKind::pitch_penetration, 20.0).label(), "model 2");
+  for (int bad : {0, 5, -1}) {
+    try {
+      model_kind_from_number(bad);
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "unknown model " + std::to_string(bad) + ": the family has models 1, 2, 3 and 4");
+    }
+  }
+}
+
+TEST(ModelKind, EachKindHasThePapersFeedthroughStructure) {
+  // The Results section on Table 2 (text after Eqs. 15 and 16): at the c.g. models 1 and 2 have a
+  // direct feedthrough (no w_g' term, E = 0), model 3 is improper (E != 0) and model 4 restores
+  // the feedthrough with one more state (the lag); off the c.g. model 2 becomes improper (its
+  // eta3'' is nonzero: w_g' reaches the pitch equation) while models 1 and 4 stay proper. E from
+  // the state equations (state_space.hpp), independent of the kind's flags in ModelSpec.
+  const FlightPoint p = resolve(boeing_757_200(), "R191-06");
+  struct Expected {
+    ModelKind kind;
+    bool improper_at_cg, improper_off_cg;
+    long states;
+  };
+  for (const Expected& x : {Expected{ModelKind::gust_point, false, false, 2},
+                            Expected{ModelKind::pitch_penetration, false, true, 2},
+                            Expected{ModelKind::full_penetration, true, true, 2},
+                            Expected{ModelKind::lagged_penetration, false, false, 3}}) {
+    const ModelSpec spec = ModelSpec::make(x.kind, 20.0);
+    const StateSpaceModel ss = state_space_model(p, spec);
+    const int n = model_number(x.kind);
+    // Measured at R191-06: |E_cg| = 7.1e-4 g s^2/ft for model 3, |E| per ft of station 1.5e-5
+    // for models 2 and 3 (1e-3 and 2.8e-4 at fwd); a proper model's E is 0 (its w_g' column of
+    // the mass-matrix solve is empty), so 1e-8 separates the two by four orders at least.
+    EXPECT_EQ(std::abs(ss.E_cg) > 1e-8, x.improper_at_cg) << n << ": E_cg = " << ss.E_cg;
+    EXPECT_EQ(std::abs(ss.E(65.21)) > 1e-8, x.improper_off_cg) << n << ": E = " << ss.E(65.21);
+    EXPECT_EQ(ss.A.rows(), x.states) << n;
+    EXPECT_EQ(spec.has_lag(), x.states == 3) << n;
+    EXPECT_EQ(spec.penetrates_plunge(), x.improper_at_cg || spec.has_lag()) << n;
+  }
+}
+
 TEST(ShortPeriod, R19106IsAStableOscillation) {
   // Independent: wn^2 = lambda0, 2 zeta wn = lambda1 from the state matrix of model 1.
   const FlightPoint p = resolve(boeing_757_200(), "R191-06");

@@ -104,7 +104,7 @@ TEST(StateSpace, GravityTransferFunctionPolynomialsMatchTheStateSpace) {
   for (const ModelSpec& spec :
        {ModelSpec::make(1, 0, true), ModelSpec::make(3, 0, true), ModelSpec::make(4, 20.0, true)}) {
     const auto ss = state_space_model(p, spec);
-    EXPECT_EQ(ss.A.rows(), spec.number == 4 ? 4 : 3);
+    EXPECT_EQ(ss.A.rows(), spec.has_lag() ? 4 : 3);
     const auto H = state_space_transfer_function(ss);
     for (double d : {0.0, 65.21, -52.89}) {
       for (auto s : testing::test_frequencies()) {
@@ -115,7 +115,7 @@ TEST(StateSpace, GravityTransferFunctionPolynomialsMatchTheStateSpace) {
     }
     // and it differs from the theta0 = 0 model by a visible but small amount at low frequency
     const auto H0 = closed_form_transfer_function(
-        model_coefficients(p, ModelSpec::make(spec.number, spec.lag_per_s)));
+        model_coefficients(p, ModelSpec::make(spec.kind, spec.lag_per_s)));
     const double low = testing::relative_difference(H({0, 0.05}, 0.0), H0({0, 0.05}, 0.0));
     EXPECT_GT(low, 1e-4);
     EXPECT_LT(testing::relative_difference(H({0, 20.0}, 0.0), H0({0, 20.0}, 0.0)), 1e-2);

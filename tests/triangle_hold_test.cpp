@@ -149,7 +149,7 @@ TEST(TriangleHold, MatchesMatrixExponentialFirstOrderHoldForEveryModel) {
         }
         worst_freq = std::max(worst_freq, diff / scale);
         worst_time = std::max(worst_time, time);
-        if (spec.number != 4 || spec.lag_per_s >= 20.0)
+        if (!spec.has_lag() || spec.lag_per_s >= 20.0)
           worst_time_fast = std::max(worst_time_fast, time);
       }
     }

@@ -259,7 +259,7 @@ TEST(Validation, TheGeneratingModelHasZeroErrorAndOthersDoNot) {
       validate(p, {ModelSpec::make(1), ModelSpec::make(4, 35), ModelSpec::make(4, 200)});
   ASSERT_EQ(rows.size(), 3u * 3u * 2u);  // specs x stations x windows
   for (const auto& r : rows) {
-    if (r.spec.number == 4 && r.spec.lag_per_s == 35) {
+    if (r.spec.has_lag() && r.spec.lag_per_s == 35) {
       // Only the file's 12 significant digits separate them.
       EXPECT_LT(r.metrics.rms_g, 1e-9) << r.channel.station;
       EXPECT_NEAR(r.metrics.corr, 1.0, 1e-9);

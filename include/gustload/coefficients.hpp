@@ -39,15 +39,46 @@
 
 namespace gustload {
 
+// clang-format off
+// The model kinds (Table 2, Fig. 9), named by the gust penetration each adds; the gust inputs
+// are w_g' and the gust pitch rate q_g = -(s/u0) w_g (Eq. 5), F(s) the filter they pass through:
+//   gust_point          model 1  F = 0 in Eqs. 6 and 7: gust point approximation, quasi-steady
+//                                alpha (no w_g', no q_g)
+//   pitch_penetration   model 2  F = 1 in the pitch equation (Eq. 7) only: partial penetration
+//   full_penetration    model 3  F = 1 in plunge and pitch (Eqs. 6 and 7): full-body penetration,
+//                                quasi-steady aerodynamics (improper at the c.g., O(L) eta3)
+//   lagged_penetration  model 4  F = L/(s+L) in both: full-body penetration through a
+//                                first-order aerodynamic lag L [1/s]; L -> 0 is model 1,
+//                                L -> inf model 3
+// The paper and the user-facing interfaces (CLI --model, JSON "model", labels, Python
+// ModelSpec(4, 20.0)) number them 1-4: model_kind_from_number and model_number convert.
+// clang-format on
+enum class ModelKind { gust_point, pitch_penetration, full_penetration, lagged_penetration };
+
+/// The kind of model `number` (1-4, the paper's numbering): InputError for any other number.
+ModelKind model_kind_from_number(int number);
+/// The paper's number (1-4) of a kind.
+int model_number(ModelKind kind);
+
 /// One member of the model family (Table 2) and its options.
 struct ModelSpec {
-  int number = 1;                ///< 1, 2, 3 or 4
-  double lag_per_s = 0;          ///< L for model 4 (finite, > 0); ignored for models 1-3
+  ModelKind kind = ModelKind::gust_point;
+  double lag_per_s = 0;          ///< L for model 4 (finite, > 0); 0 (model 1) or +inf (2, 3)
   bool include_gravity = false;  ///< keep -(g sin theta0) theta in Eq. 6 (state space only)
 
-  /// Validated constructor: InputError for a model outside 1-4 or, for model 4, an L outside
-  /// Quantity::lag's range [1e-3, 1e5] 1/s (quantity.hpp).
+  /// Validated constructor: for lagged_penetration (model 4) InputError for an L outside
+  /// Quantity::lag's range [1e-3, 1e5] 1/s (quantity.hpp); the lag is ignored for the others.
+  static ModelSpec make(ModelKind kind, double lag_per_s = 0, bool include_gravity = false);
+  /// The same by the paper's number: make(model_kind_from_number(number), ...).
   static ModelSpec make(int number, double lag_per_s = 0, bool include_gravity = false);
+  /// Whether the gust terms pass through the lag L/(s+L) (model 4: one more state).
+  bool has_lag() const { return kind == ModelKind::lagged_penetration; }
+  /// Whether w_g' and q_g enter the pitch equation, Eq. 7 (models 2, 3, 4).
+  bool penetrates_pitch() const { return kind != ModelKind::gust_point; }
+  /// Whether w_g' and q_g enter the plunge equation, Eq. 6 (models 3, 4).
+  bool penetrates_plunge() const {
+    return kind == ModelKind::full_penetration || kind == ModelKind::lagged_penetration;
+  }
   /// L as the family sees it: 0 (model 1), +inf (models 2, 3) or the given lag (model 4).
   double effective_lag_per_s() const;
   /// "model 4 (L = 20 1/s)"

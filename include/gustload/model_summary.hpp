@@ -23,7 +23,7 @@ namespace gustload {
 
 /// Units of eta1, eta2, eta3 (and of eta2'', eta3'' as eta2, eta3) in coefficients.hpp's
 /// normalisation: models 1 and 4 {"1/s^2", "1/s", "-"}; models 2 and 3 {"1/s", "-", "s"}.
-std::array<const char*, 3> eta_units(int model_number);
+std::array<const char*, 3> eta_units(ModelKind kind);
 
 struct ModelSummary {
   ModelSpec spec;

@@ -6,33 +6,10 @@
 #include "common.hpp"
 #include "gustload/cabin_envelope.hpp"
 #include "gustload/errors.hpp"
+#include "gustload/result_json.hpp"
 #include "gustload/study.hpp"
 
 namespace gustload::python {
-
-py::dict envelope_dict(const CabinEnvelope& e) {
-  const std::size_t n = e.stations.size();
-  std::vector<double> d(n), mx(n), tmx(n), mn(n), tmn(n), rms(n);
-  std::vector<bool> corner(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const EnvelopeStation& s = e.stations[i];
-    d[i] = s.station_ft, mx[i] = s.dn_max_g, tmx[i] = s.t_max_s;
-    mn[i] = s.dn_min_g, tmn[i] = s.t_min_s, rms[i] = s.rms_g, corner[i] = s.breakpoint;
-  }
-  py::dict out;
-  out["model"] = e.spec;
-  out["station_ft"] = copy_array(d);
-  out["dn_max_g"] = copy_array(mx);
-  out["t_max_s"] = copy_array(tmx);
-  out["dn_min_g"] = copy_array(mn);
-  out["t_min_s"] = copy_array(tmn);
-  out["rms_g"] = copy_array(rms);
-  out["breakpoint"] = corner;
-  out["rms_quadratic_g2"] =
-      std::vector<double>(e.rms_quadratic_g2.begin(), e.rms_quadratic_g2.end());
-  out["samples"] = e.samples;
-  return out;
-}
 
 void bind_cabin_envelope(py::module_& m) {
   const char* doc =
@@ -56,18 +33,16 @@ void bind_cabin_envelope(py::module_& m) {
               "cabin_envelope: aircraft '{}' has no station but the c.g.: give from_ft and to_ft",
               aircraft.name));
         }
-        std::vector<CabinEnvelope> envelopes;
+        std::string json;
         std::vector<std::string> warnings;
         {
           py::gil_scoped_release release;
           const StudyResult r = run_study(aircraft, q);
           warnings = r.warnings;
-          envelopes = cabin_envelopes(r, *grid);
+          json = to_json(r, cabin_envelopes(r, *grid));
         }
         warn(warnings);
-        py::list out;
-        for (const auto& e : envelopes) out.append(envelope_dict(e));
-        return out;
+        return json_to_python(json);
       },
       "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a, "wind"_a = "step:9.84@0.06",
       "dt_s"_a = 0.02, "duration_s"_a = 0.0, "seed"_a = 1, "max_gap_s"_a = 1.0,
@@ -88,7 +63,7 @@ void bind_cabin_envelope(py::module_& m) {
           py::gil_scoped_release release;
           e = cabin_envelope(spec, a, b, ts, CabinGrid{from_ft, to_ft, step_ft});
         }
-        return envelope_dict(e);
+        return json_to_python(to_json(e));
       },
       "y_cg_g"_a, "y_per_ft_g"_a, "t_s"_a, py::kw_only(), "from_ft"_a, "to_ft"_a, "step_ft"_a = 1.0,
       "spec"_a = ModelSpec{},

@@ -10,8 +10,8 @@ namespace gustload::python {
 namespace {
 
 std::string spec_repr(const ModelSpec& s) {
-  std::string r = "ModelSpec(" + std::to_string(s.number);
-  if (s.number == 4) r += ", lag_per_s=" + py::repr(py::float_(s.lag_per_s)).cast<std::string>();
+  std::string r = "ModelSpec(" + std::to_string(model_number(s.kind));
+  if (s.has_lag()) r += ", lag_per_s=" + py::repr(py::float_(s.lag_per_s)).cast<std::string>();
   if (s.include_gravity) r += ", include_gravity=True";
   return r + ")";
 }
@@ -61,12 +61,33 @@ const Aircraft& aircraft_or_built_in(const std::optional<Aircraft>& aircraft) {
 }  // namespace
 
 void bind_coefficients(py::module_& m) {
+  py::enum_<ModelKind>(m, "ModelKind",
+                       "The four models (Table 2) by the gust penetration each adds: gust_point "
+                       "(model 1), pitch_penetration (2), full_penetration (3), "
+                       "lagged_penetration (4, through L/(s+L)).")
+      .value("gust_point", ModelKind::gust_point)
+      .value("pitch_penetration", ModelKind::pitch_penetration)
+      .value("full_penetration", ModelKind::full_penetration)
+      .value("lagged_penetration", ModelKind::lagged_penetration)
+      .def_property_readonly("number", &model_number, "the paper's number, 1-4");
+  m.def("model_kind_from_number", &model_kind_from_number, "number"_a,
+        "The kind of model 1-4; InputError for any other number.");
+  m.def("model_number", &model_number, "kind"_a, "The paper's number (1-4) of a kind.");
+
+  // The ModelKind overload first: pybind11 tries overloads in order, and an int is no ModelKind.
   py::class_<ModelSpec>(m, "ModelSpec",
-                        "One member of the model family (Table 2): number 1-4, lag L [1/s] for "
-                        "model 4, optional gravity term (state space only).")
-      .def(py::init(&ModelSpec::make), "number"_a, "lag_per_s"_a = 0.0, "include_gravity"_a = false,
+                        "One member of the model family (Table 2): a ModelKind or its number "
+                        "1-4, lag L [1/s] for model 4, optional gravity term (state space only).")
+      .def(py::init(py::overload_cast<ModelKind, double, bool>(&ModelSpec::make)), "kind"_a,
+           "lag_per_s"_a = 0.0, "include_gravity"_a = false,
+           "InputError for a model-4 (lagged_penetration) lag L out of range.")
+      .def(py::init(py::overload_cast<int, double, bool>(&ModelSpec::make)), "number"_a,
+           "lag_per_s"_a = 0.0, "include_gravity"_a = false,
            "InputError for a model outside 1-4 or, for model 4, a lag L out of range.")
-      .def_readonly("number", &ModelSpec::number)
+      .def_readonly("kind", &ModelSpec::kind)
+      .def_property_readonly(
+          "number", [](const ModelSpec& s) { return model_number(s.kind); }, "1-4")
+      .def_property_readonly("has_lag", &ModelSpec::has_lag, "model 4: the gust terms pass L/(s+L)")
       .def_readonly("lag_per_s", &ModelSpec::lag_per_s, "L, 1/s (model 4; 0 otherwise)")
       .def_readonly("include_gravity", &ModelSpec::include_gravity)
       .def_property_readonly("effective_lag_per_s", &ModelSpec::effective_lag_per_s,
@@ -74,7 +95,7 @@ void bind_coefficients(py::module_& m) {
       .def_property_readonly("label", &ModelSpec::label)
       .def("__repr__", &spec_repr)
       .def("__eq__", [](const ModelSpec& a, const ModelSpec& b) {
-        return a.number == b.number && a.lag_per_s == b.lag_per_s &&
+        return a.kind == b.kind && a.lag_per_s == b.lag_per_s &&
                a.include_gravity == b.include_gravity;
       });
 
@@ -90,7 +111,7 @@ void bind_coefficients(py::module_& m) {
 
   py::class_<ModelCoefficients>(m, "ModelCoefficients",
                                 "Table 2 coefficients of one model (Eqs. 10-16); eta units by "
-                                "model: eta_units(number).")
+                                "model: eta_units(kind or number).")
       .def_readonly("spec", &ModelCoefficients::spec)
       .def_readonly("K_g_s_per_ft", &ModelCoefficients::K_g_s_per_ft, "Eq. 11, g s/ft")
       .def_readonly("mu", &ModelCoefficients::mu, "Eq. 10, nondimensional")

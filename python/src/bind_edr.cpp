@@ -3,31 +3,10 @@
 #include "common.hpp"
 #include "gustload/edr.hpp"
 #include "gustload/errors.hpp"
+#include "gustload/result_json.hpp"
 
 namespace gustload::python {
 namespace {
-
-py::dict estimate_dict(const EdrEstimate& e) {
-  std::vector<double> t0, t1, edr;
-  for (const auto& w : e.windows) {
-    t0.push_back(w.t_start_s);
-    t1.push_back(w.t_end_s);
-    edr.push_back(w.edr_m23_per_s);
-  }
-  py::dict d;
-  d["method"] = e.method;
-  d["t_start_s"] = copy_array(t0);
-  d["t_end_s"] = copy_array(t1);
-  d["edr_m23_per_s"] = copy_array(edr);
-  d["median_edr_m23_per_s"] = e.median_edr_m23_per_s;
-  d["peak_edr_m23_per_s"] = e.peak_edr_m23_per_s;
-  d["mean_edr_m23_per_s"] = e.mean_edr_m23_per_s;
-  d["icao_category"] = icao_category_name(e.peak_category);
-  d["window_s"] = e.window_s;
-  d["band_hz"] = std::vector<double>{e.band_low_hz, e.band_high_hz};
-  d["noise_floor"] = e.noise_floor;
-  return d;
-}
 
 EdrOptions options(double window_s, bool noise_floor) {
   EdrOptions o;
@@ -51,7 +30,8 @@ void bind_edr(py::module_& m) {
       "ICAO Annex 3 (Amendment 79) category: 'nil' < 0.10 <= 'light' < 0.20 <= 'moderate' < 0.45 "
       "<= 'severe'.");
   const char* doc =
-      " dict: method, t_start_s, t_end_s, edr_m23_per_s (per window of window_s, consecutive), "
+      " The dict of `gustload edr --format json` (result_json.hpp): method, windows (t_start_s, "
+      "t_end_s, edr_m23_per_s per window of window_s, consecutive), "
       "median/peak/mean_edr_m23_per_s, icao_category (of the peak), window_s, band_hz, "
       "noise_floor.";
   m.def(
@@ -64,7 +44,7 @@ void bind_edr(py::module_& m) {
           py::gil_scoped_release release;
           e = edr_from_wind(w, dt_s, t0_s, V, options(window_s, noise_floor));
         }
-        return estimate_dict(e);
+        return json_to_python(to_json(e));
       },
       "wg_ftps"_a, "dt_s"_a, "true_airspeed_ftps"_a, py::kw_only(), "t0_s"_a = 0.0,
       "window_s"_a = 10.0, "noise_floor"_a = false,
@@ -83,7 +63,7 @@ void bind_edr(py::module_& m) {
           e = edr_from_acceleration(x, dt_s, t0_s, V, model, station_ft,
                                     options(window_s, noise_floor));
         }
-        return estimate_dict(e);
+        return json_to_python(to_json(e));
       },
       "dn_g"_a, "dt_s"_a, "true_airspeed_ftps"_a, "model"_a, "station_ft"_a, py::kw_only(),
       "t0_s"_a = 0.0, "window_s"_a = 10.0, "noise_floor"_a = false,

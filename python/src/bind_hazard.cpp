@@ -6,28 +6,11 @@
 #include "common.hpp"
 #include "gustload/errors.hpp"
 #include "gustload/hazard.hpp"
+#include "gustload/result_json.hpp"
 #include "gustload/study.hpp"
 
 namespace gustload::python {
 namespace {
-
-py::object or_none(double v) { return std::isnan(v) ? py::object(py::none()) : py::float_(v); }
-
-py::dict row_dict(const HazardRow& r) {
-  py::dict d;
-  d["model"] = r.spec;
-  d["station_ft"] = r.station_ft;
-  d["station"] = r.station_name;
-  d["rms_max_g"] = or_none(r.rms_max_g);
-  d["t_rms_max_s"] = or_none(std::isnan(r.rms_max_g) ? r.rms_max_g : r.t_rms_max_s);
-  d["window_max_g"] = or_none(r.window_max_g);
-  d["window_min_g"] = or_none(r.window_min_g);
-  d["peak_abs_g"] = r.peak_abs_g;
-  d["t_peak_s"] = r.t_peak_s;
-  d["severity"] = r.severity ? py::object(py::str(*r.severity)) : py::object(py::none());
-  if (!r.rolling_rms_g.empty()) d["rolling_rms_g"] = copy_array(r.rolling_rms_g);
-  return d;
-}
 
 HazardOptions options_of(double window_s, const std::optional<std::string>& thresholds) {
   HazardOptions o;
@@ -52,41 +35,21 @@ void bind_hazard(py::module_& m) {
         if (from_ft.has_value() != to_ft.has_value()) {
           throw InputError("hazard: give both from_ft and to_ft (the cabin mode) or neither");
         }
-        py::dict out;
+        std::string json;
         std::vector<std::string> warnings;
-        if (from_ft) {
-          CabinHazard c;
-          {
-            py::gil_scoped_release release;
-            const StudyResult r = run_study(aircraft, q);
-            warnings = r.warnings;
-            c = cabin_hazard(r, CabinGrid{*from_ft, *to_ft, step_ft}, o);
-          }
-          warn(warnings);
-          py::list rows, worst;
-          for (const auto& r : c.result.rows) rows.append(row_dict(r));
-          for (const auto& r : c.worst) worst.append(row_dict(r));
-          out["window_s"] = c.result.window_s;
-          out["window_samples"] = c.result.window_samples;
-          out["rows"] = rows;
-          out["worst"] = worst;
-          return out;
-        }
-        HazardResult h;
         {
           py::gil_scoped_release release;
           const StudyResult r = run_study(aircraft, q);
           warnings = r.warnings;
-          h = hazard(r, o);
+          if (from_ft) {
+            const CabinGrid grid{*from_ft, *to_ft, step_ft};
+            json = to_json(r, grid, cabin_hazard(r, grid, o));
+          } else {
+            json = to_json(r, hazard(r, o));
+          }
         }
         warn(warnings);
-        py::list rows;
-        for (const auto& r : h.rows) rows.append(row_dict(r));
-        out["window_s"] = h.window_s;
-        out["window_samples"] = h.window_samples;
-        out["t_s"] = copy_array(h.t_s);
-        out["rows"] = rows;
-        return out;
+        return json_to_python(json);
       },
       "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a,
       "stations"_a = std::vector<std::string>{"cg"}, "wind"_a = "step:9.84@0.06", "dt_s"_a = 0.02,
@@ -97,8 +60,10 @@ void bind_hazard(py::module_& m) {
       "rms over round(window_s/h) samples (rolling_rms_g, NaN until full), rms_max_g and "
       "t_rms_max_s, window_max_g / window_min_g in that window, peak_abs_g and t_peak_s; "
       "severity only with thresholds 'NAME=G,...' (no default). With from_ft and to_ft: along "
-      "the cabin every step_ft, rows without rolling series and 'worst' per model. dict: "
-      "window_s, window_samples, rows (dicts), t_s or worst.");
+      "the cabin every step_ft and 'worst' per model. The dict of `gustload hazard --format "
+      "json` (result_json.hpp): aircraft, condition, dt_s, window_s, window_samples, rows (model, "
+      "lag_per_s, station_ft, station, rms_max_g, ...; None where not defined), and t_s and "
+      "rolling_rms_g (one float64 array per row, NaN until full) or cabin and worst.");
   m.def(
       "hazard",
       [](const py::handle& t, const py::handle& dn, double window_s,
@@ -107,11 +72,14 @@ void bind_hazard(py::module_& m) {
         if (ts.size() < 2) throw InputError("hazard: t_s needs at least 2 times (h = t_1 - t_0)");
         const HazardOptions o = options_of(window_s, thresholds);
         const std::size_t n = hazard_window_samples(window_s, ts[1] - ts[0]);
-        return row_dict(hazard_row(ts, x, n, o));
+        const HazardRow row = hazard_row(ts, x, n, o);
+        auto d = json_to_python(to_json(row)).cast<py::dict>();
+        d["rolling_rms_g"] = copy_array(row.rolling_rms_g);
+        return d;
       },
       "t_s"_a, "dn_g"_a, py::kw_only(), "window_s"_a = 5.0, "thresholds"_a = py::none(),
       "Hazard metrics of one load series dn [g] at times t_s (uniform; h = t_1 - t_0): a row "
-      "dict as above.");
+      "row dict as above plus its rolling_rms_g array.");
 
   py::class_<TrailingWindow>(m, "TrailingWindow",
                              "rms (compensated, refreshed every window), max and min of the last "

@@ -5,15 +5,17 @@
 namespace gustload::python {
 
 void bind_model_summary(py::module_& m) {
+  const auto units_tuple = [](ModelKind kind) {
+    const auto u = eta_units(kind);
+    return py::make_tuple(u[0], u[1], u[2]);
+  };
+  m.def("eta_units", units_tuple, "kind"_a,
+        "Units of eta1, eta2, eta3 (and eta2'', eta3'' as eta2, eta3): models 1 and 4 "
+        "('1/s^2', '1/s', '-'), models 2 and 3 ('1/s', '-', 's').");
   m.def(
       "eta_units",
-      [](int model_number) {
-        const auto u = eta_units(model_number);
-        return py::make_tuple(u[0], u[1], u[2]);
-      },
-      "model_number"_a,
-      "Units of eta1, eta2, eta3 (and eta2'', eta3'' as eta2, eta3): models 1 and 4 "
-      "('1/s^2', '1/s', '-'), models 2 and 3 ('1/s', '-', 's').");
+      [units_tuple](int model_number) { return units_tuple(model_kind_from_number(model_number)); },
+      "model_number"_a, "The same by the model's number 1-4 (InputError otherwise).");
 
   py::class_<ModelSummary>(m, "ModelSummary",
                            "One model at one station d [ft] and h [s]: Table 2 coefficients, "

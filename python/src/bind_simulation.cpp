@@ -1,7 +1,9 @@
 // simulation.hpp: the difference equation (Eq. 19) from rest, for any number of stations.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "common.hpp"
 #include "gustload/errors.hpp"
@@ -9,6 +11,31 @@
 
 namespace gustload::python {
 namespace {
+
+// A BasisStepper and what it points into: the wind array (a view of the caller's, kept alive)
+// and its own copy of the model.
+struct PyBasisStepper {
+  DoubleArray wind;
+  std::unique_ptr<DiscreteModel> model;
+  std::unique_ptr<BasisStepper> stepper;
+
+  // The next count samples; the block's inputs (and the one an anticipating model reads ahead)
+  // are checked again first: the caller's array may have changed since the stepper was made.
+  std::size_t step(std::size_t count, double* cg, double* per_ft) {
+    const std::span<const double> u = span_of(wind);
+    const std::size_t first = stepper->done(), end = std::min(u.size(), first + count + 1);
+    for (std::size_t k = first; k < end; ++k) {
+      if (!std::isfinite(u[k])) {
+        throw InputError(
+            fmt::format("wind_ftps[{}] = {} is not finite (changed after the "
+                        "BasisStepper was made)",
+                        k, u[k]));
+      }
+    }
+    py::gil_scoped_release release;
+    return stepper->next(count, cg, per_ft);
+  }
+};
 
 // The models of one simulate() call share one h, and a WindSeries given as the wind has it too.
 // (simulation.hpp takes bare samples; BatchEngine and StreamingEngine check their models alike.)
@@ -102,6 +129,55 @@ void bind_simulation(py::module_& m) {
       },
       "model"_a, "wind_ftps"_a,
       "(y_cg [g], y_per_ft [g/ft]): dn(k, d) = y_cg[k] + d y_per_ft[k] (Eq. 16).");
+
+  py::class_<PyBasisStepper>(
+      m, "BasisStepper",
+      "simulate_basis block by block: the recursion's state is carried from one next() to the "
+      "next, so any split of the record gives bitwise simulate_basis's result. The wind is a "
+      "view of wind_ftps (no copy for a contiguous float64 array), checked finite when the "
+      "stepper is made and again, block by block, as it is read.")
+      .def(py::init([](const DiscreteModel& model, const py::handle& wind, double max_abs_ft) {
+             auto s = std::make_unique<PyBasisStepper>();
+             s->wind = vector_arg(wind, "wind_ftps");
+             s->model = std::make_unique<DiscreteModel>(model);
+             s->stepper = std::make_unique<BasisStepper>(*s->model, span_of(s->wind), max_abs_ft);
+             return s;
+           }),
+           "model"_a, "wind_ftps"_a, "max_abs_station_ft"_a = kMaxStationFt,
+           "InputError as simulate_basis (a non-finite sample; an inaccurate direct form).")
+      .def_property_readonly(
+          "form", [](const PyBasisStepper& s) { return std::string(to_string(s.stepper->form())); })
+      .def_property_readonly("size", [](const PyBasisStepper& s) { return s.stepper->size(); })
+      .def_property_readonly("done", [](const PyBasisStepper& s) { return s.stepper->done(); })
+      .def(
+          "next",
+          [](PyBasisStepper& s, std::size_t count) {
+            count = std::min(count, s.stepper->size() - s.stepper->done());
+            std::vector<double> cg(count), per_ft(count);
+            s.step(count, cg.data(), per_ft.data());
+            const auto n = static_cast<py::ssize_t>(count);
+            return py::make_tuple(owning_array(std::move(cg), {n}),
+                                  owning_array(std::move(per_ft), {n}));
+          },
+          "count"_a,
+          "(y_cg [g], y_per_ft [g/ft]) of the next min(count, size - done) samples (empty arrays "
+          "once done).")
+      .def(
+          "next_into",
+          [](PyBasisStepper& s, py::array_t<double, py::array::c_style> cg,
+             py::array_t<double, py::array::c_style> per_ft) {
+            if (cg.ndim() != 1 || per_ft.ndim() != 1 || cg.size() != per_ft.size() ||
+                !cg.writeable() || !per_ft.writeable()) {
+              throw InputError(
+                  "next_into: y_cg and y_per_ft must be writable 1-D float64 arrays of one length");
+            }
+            const auto count = std::min(static_cast<std::size_t>(cg.size()),
+                                        s.stepper->size() - s.stepper->done());
+            return s.step(count, cg.mutable_data(), per_ft.mutable_data());
+          },
+          "y_cg"_a.noconvert(), "y_per_ft"_a.noconvert(),
+          "The next samples written into the given float64 arrays (no copy), as many as they hold "
+          "or are left; returns that count.");
 }
 
 }  // namespace gustload::python

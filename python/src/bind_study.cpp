@@ -1,8 +1,10 @@
 // study.hpp: one condition, several models, several stations, one wind: what `gustload simulate`
 // runs, in its StudyRequest form and with a wind already sampled.
 #include <algorithm>
+#include <memory>
 
 #include "common.hpp"
+#include "gustload/errors.hpp"
 #include "gustload/study.hpp"
 
 namespace gustload::python {
@@ -16,6 +18,29 @@ py::dict run_request(const Aircraft& aircraft, const StudyRequest& request) {
   }
   warn(r.warnings);
   return study_result_dict(r);
+}
+
+// One block of a StudyStream as a dict: first_sample, t_s, wg_ftps and loads_g [model, station,
+// sample] (run_study's layout).
+py::dict block_dict(const StudyStream& stream, const StudyBlock& b) {
+  const std::size_t M = stream.setup().discrete.size(), N = b.t_s.size();
+  const std::size_t S = M == 0 ? 0 : b.dn_g.size() / M;
+  std::vector<double> loads(M * S * N);
+  for (std::size_t i = 0; i < b.dn_g.size(); ++i)
+    std::copy(b.dn_g[i].begin(), b.dn_g[i].end(), loads.begin() + static_cast<long>(i * N));
+  py::dict out;
+  out["first_sample"] = b.first_sample;
+  out["t_s"] = copy_array(b.t_s);
+  out["wg_ftps"] = copy_array(b.wg_ftps);
+  out["loads_g"] = owning_array(
+      std::move(loads),
+      {static_cast<py::ssize_t>(M), static_cast<py::ssize_t>(S), static_cast<py::ssize_t>(N)});
+  return out;
+}
+
+std::unique_ptr<StudyStream> warned(std::unique_ptr<StudyStream> s) {
+  warn(s->setup().warnings);
+  return s;
 }
 
 }  // namespace
@@ -131,6 +156,74 @@ void bind_study(py::module_& m) {
                    "period is checked first (InputError for an unstable aircraft). ") +
        result_doc)
           .c_str());
+  py::class_<StudyStream>(
+      m, "StudyStream",
+      "A study computed block by block (what `gustload simulate` streams to its CSV), in memory "
+      "bounded by the wind and one block: each model's recursion state is carried from block to "
+      "block, so the blocks joined are bitwise run_study's arrays. Constructed like run_study "
+      "(its warnings issued then); next(max_samples) gives the blocks.")
+      .def(py::init([](const Aircraft& aircraft, const StudyRequest& request) {
+             std::unique_ptr<StudyStream> s;
+             {
+               py::gil_scoped_release release;
+               s = std::make_unique<StudyStream>(aircraft, request);
+             }
+             return warned(std::move(s));
+           }),
+           "aircraft"_a, "request"_a)
+      .def(py::init([](const Aircraft& aircraft, std::string condition,
+                       std::vector<ModelSpec> models, const py::handle& stations,
+                       const py::handle& wind, double dt_s, double duration_s, std::uint64_t seed,
+                       double max_gap_s) {
+             const StudyRequest q = make_request(std::move(condition), std::move(models), stations,
+                                                 wind, dt_s, duration_s, seed, max_gap_s);
+             std::unique_ptr<StudyStream> s;
+             {
+               py::gil_scoped_release release;
+               s = std::make_unique<StudyStream>(aircraft, q);
+             }
+             return warned(std::move(s));
+           }),
+           "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a,
+           "stations"_a = std::vector<std::string>{"cg"}, "wind"_a = "step:9.84@0.06",
+           "dt_s"_a = 0.02, "duration_s"_a = 0.0, "seed"_a = 1, "max_gap_s"_a = 1.0,
+           "run_study's keywords.")
+      .def(py::init([](const Aircraft& aircraft, const std::string& condition,
+                       const std::vector<ModelSpec>& specs, const py::handle& stations,
+                       const WindSeries& wind) {
+             const std::vector<double> d = stations_ft_arg(stations);
+             std::unique_ptr<StudyStream> s;
+             {
+               py::gil_scoped_release release;
+               s = std::make_unique<StudyStream>(aircraft, condition, specs, d, wind);
+             }
+             // The wind's own findings were issued when it was made.
+             return s;
+           }),
+           "aircraft"_a, "condition"_a, "specs"_a, "stations_ft"_a, "wind"_a,
+           "With a wind already sampled (at wind.dt_s) and stations d [ft].")
+      .def_property_readonly(
+          "setup", [](const StudyStream& s) { return study_result_dict(s.setup()); },
+          "run_study's dict without the samples (t_s, wg_ftps and loads_g empty)")
+      .def_property_readonly("samples", &StudyStream::samples)
+      .def_property_readonly("done", &StudyStream::done)
+      .def("time_s", &StudyStream::time_s, "k"_a, "t_k [s], the wind's own time")
+      .def(
+          "next",
+          [](StudyStream& s, std::size_t max_samples) -> py::object {
+            if (max_samples == 0) throw InputError("next: max_samples must be at least 1");
+            StudyBlock b;
+            bool more = false;
+            {
+              py::gil_scoped_release release;
+              more = s.next(max_samples, b);
+            }
+            if (!more) return py::none();
+            return block_dict(s, b);
+          },
+          "max_samples"_a,
+          "The next min(max_samples, samples - done) samples: a dict first_sample, t_s, wg_ftps, "
+          "loads_g [model, station, sample] (g); None once every sample is done.");
   m.def("resolve_stations", &resolve_stations, "aircraft"_a, "names_or_ft"_a,
         "Stations by name or distance (strings), d in ft, in request order.");
 }

@@ -2,6 +2,7 @@
 // validation set-up from files (ValidationStudy) and the model-4 lag fit.
 #include "common.hpp"
 #include "gustload/errors.hpp"
+#include "gustload/result_json.hpp"
 #include "gustload/validation.hpp"
 
 namespace gustload::python {
@@ -33,17 +34,7 @@ std::vector<std::pair<double, double>> window_pairs(const std::vector<TimeWindow
 }  // namespace
 
 py::list validation_rows_list(const std::vector<ValidationRow>& rows) {
-  py::list out;
-  for (const auto& r : rows) {
-    py::dict d = metrics_dict(r.metrics);
-    d["model"] = r.spec;
-    d["station"] = r.channel.station;
-    d["station_ft"] = r.channel.station_ft;
-    d["column"] = r.channel.column;
-    d["window_s"] = py::make_tuple(r.window.start_s, r.window.end_s);
-    out.append(d);
-  }
-  return out;
+  return json_to_python(to_json(rows)).cast<py::list>();
 }
 
 void bind_validation(py::module_& m) {

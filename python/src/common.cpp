@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 
@@ -74,6 +77,60 @@ std::vector<std::vector<double>> matrix_arg(const py::handle& object, const char
   for (std::size_t r = 0; r < rows; ++r)
     out[r].assign(a.data() + r * cols, a.data() + (r + 1) * cols);
   return out;
+}
+
+namespace {
+
+py::object to_python(const nlohmann::json& j) {
+  using Type = nlohmann::json::value_t;
+  switch (j.type()) {
+    case Type::object: {
+      py::dict d;
+      for (const auto& [key, value] : j.items()) d[py::str(key)] = to_python(value);
+      return d;
+    }
+    case Type::array: {
+      bool numeric = false, numbers_or_null = true;
+      for (const auto& item : j) {
+        numeric = numeric || item.is_number();
+        numbers_or_null = numbers_or_null && (item.is_number() || item.is_null());
+      }
+      if (numeric && numbers_or_null) {
+        std::vector<double> v;
+        v.reserve(j.size());
+        for (const auto& item : j) {
+          v.push_back(item.is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                     : item.get<double>());
+        }
+        const auto n = static_cast<py::ssize_t>(v.size());
+        return owning_array(std::move(v), {n});
+      }
+      py::list l;
+      for (const auto& item : j) l.append(to_python(item));
+      return l;
+    }
+    case Type::string:
+      return py::str(j.get_ref<const std::string&>());
+    case Type::boolean:
+      return py::bool_(j.get<bool>());
+    case Type::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case Type::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case Type::number_float:
+      return py::float_(j.get<double>());
+    case Type::null:
+    case Type::discarded:
+    case Type::binary:
+      break;
+  }
+  return py::none();
+}
+
+}  // namespace
+
+py::object json_to_python(const std::string& text) {
+  return to_python(nlohmann::json::parse(text));
 }
 
 py::dict statistics_arrays(const std::vector<LoadStatistics>& stats, std::size_t records,

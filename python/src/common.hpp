@@ -68,6 +68,12 @@ py::array_t<Complex> map_complex(const ComplexArray& in, F f) {
   return out;
 }
 
+/// A result serialised by the library (result_json.hpp) as Python objects, by one rule: objects
+/// become dicts, strings str, integers int, other numbers float, null None, and an array becomes
+/// a float64 NumPy array when its elements are numbers or null (null -> NaN) and at least one is
+/// a number; any other array becomes a list.
+py::object json_to_python(const std::string& text);
+
 /// Load statistics [record, model, station] as a dict of arrays: max_g, min_g, rms_g,
 /// peak_abs_g [g] and max_sample, min_sample, samples (int64).
 py::dict statistics_arrays(const std::vector<LoadStatistics>& stats, std::size_t records,

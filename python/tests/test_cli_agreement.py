@@ -17,7 +17,10 @@ EXAMPLE = os.path.join(SOURCE_DIR, "examples", "synthetic")
 
 
 def same(json_value, value):
-    return (json_value is None and math.isnan(value)) or json_value == value
+    # Results from the library's JSON (result_json.hpp) carry None where the value is undefined.
+    if json_value is None:
+        return value is None or math.isnan(value)
+    return json_value == value
 
 
 @requires_cli
@@ -96,7 +99,7 @@ class CliAgreement(unittest.TestCase):
         self.assertEqual(len(printed["rows"]), len(rows))
         for p, r in zip(printed["rows"], rows):
             self.assertEqual((p["model"], p["station"], p["column"], tuple(p["window_s"])),
-                             (r["model"].number, r["station"], r["column"], r["window_s"]))
+                             (r["model"], r["station"], r["column"], tuple(r["window_s"])))
             for key in ("rms_g", "sigma_g", "peak_g", "corr", "bias_g", "samples"):
                 self.assertTrue(same(p[key], r[key]), key)
 

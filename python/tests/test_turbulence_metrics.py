@@ -12,21 +12,28 @@ B757 = gustload.boeing_757_200()
 ENCOUNTER = dict(condition="R240-09", wind="vonkarman:edr=0.3,L=2500", duration_s=60.0, seed=4)
 
 
+def column(envelope, key):
+    """One column of an envelope's stations (the rows of `gustload cabin --format json`)."""
+    return np.array([s[key] for s in envelope["stations"]])
+
+
 class CabinEnvelope(unittest.TestCase):
     def test_envelope_is_the_brute_force_extreme_between_listed_stations(self):
         models = [gustload.ModelSpec(1), gustload.ModelSpec(4, 20.0)]
-        envelopes = gustload.cabin_envelope(B757, models=models, from_ft=-60.0, to_ft=70.0,
-                                            step_ft=10.0, **ENCOUNTER)
+        result = gustload.cabin_envelope(B757, models=models, from_ft=-60.0, to_ft=70.0,
+                                         step_ft=10.0, **ENCOUNTER)
+        envelopes = result["rows"]
         self.assertEqual(len(envelopes), 2)
+        self.assertEqual([(e["model"], e["lag_per_s"]) for e in envelopes], [(1, None), (4, 20.0)])
         # Independent: the loads at many stations from run_study, their max and min over time.
         d = np.linspace(-60.0, 70.0, 261)
         study = gustload.run_study(B757, models=models, stations=[float(x) for x in d],
                                    **ENCOUNTER)
         for m, e in enumerate(envelopes):
             loads = study["loads_g"][m]
-            np.testing.assert_allclose(np.interp(d, e["station_ft"], e["dn_max_g"]),
+            np.testing.assert_allclose(np.interp(d, column(e, "station_ft"), column(e, "dn_max_g")),
                                        loads.max(axis=1), rtol=0, atol=1e-13)
-            np.testing.assert_allclose(np.interp(d, e["station_ft"], e["dn_min_g"]),
+            np.testing.assert_allclose(np.interp(d, column(e, "station_ft"), column(e, "dn_min_g")),
                                        loads.min(axis=1), rtol=0, atol=1e-13)
             c0, c1, c2 = e["rms_quadratic_g2"]
             np.testing.assert_allclose(np.sqrt(c0 + c1 * d + c2 * d * d),
@@ -35,9 +42,9 @@ class CabinEnvelope(unittest.TestCase):
     def test_the_default_cabin_is_the_aircrafts_named_span(self):
         # Table 1: the aft and forward accelerometers at -52.89 and +65.21 ft.
         e = gustload.cabin_envelope(B757, models=[gustload.ModelSpec(1)], step_ft=20.0,
-                                    **ENCOUNTER)[0]
-        self.assertEqual(e["station_ft"][0], -52.89)
-        self.assertEqual(e["station_ft"][-1], 65.21)
+                                    **ENCOUNTER)["rows"][0]
+        self.assertEqual(e["stations"][0]["station_ft"], -52.89)
+        self.assertEqual(e["stations"][-1]["station_ft"], 65.21)
 
     def test_bad_grid_is_an_input_error(self):
         with self.assertRaises(gustload.InputError):
@@ -55,9 +62,19 @@ class Hazard(unittest.TestCase):
         n = r["window_samples"]
         self.assertEqual(n, 250)
         direct = np.sqrt(np.convolve(x * x, np.ones(n), "valid") / n)
-        row = r["rows"][0]
-        np.testing.assert_allclose(row["rolling_rms_g"][n - 1:], direct, rtol=1e-10)
-        self.assertTrue(np.all(np.isnan(row["rolling_rms_g"][:n - 1])))
+        row, rolling = r["rows"][0], r["rolling_rms_g"][0]
+        self.assertEqual((row["model"], row["lag_per_s"], row["station"]), (4, 20.0, "aft"))
+        np.testing.assert_allclose(rolling[n - 1:], direct, rtol=1e-10)
+        self.assertTrue(np.all(np.isnan(rolling[:n - 1])))
+        # The one-series form gives the same row, with its rolling rms.
+        one = gustload.hazard(r["t_s"], x, window_s=5.0, thresholds="light=0.05,moderate=0.1")
+        np.testing.assert_array_equal(one["rolling_rms_g"], rolling)
+        self.assertEqual(one["rms_max_g"], row["rms_max_g"])
+        # A window longer than the record: nothing defined but the peak (None, not 0 or NaN).
+        short = gustload.hazard(r["t_s"][:100], x[:100], window_s=5.0)
+        self.assertEqual([short[k] for k in ("rms_max_g", "t_rms_max_s", "window_max_g")],
+                         [None, None, None])
+        self.assertEqual(short["peak_abs_g"], np.abs(x[:100]).max())
         self.assertAlmostEqual(row["rms_max_g"], direct.max(), delta=1e-12)
         self.assertEqual(row["peak_abs_g"], np.abs(x).max())
         self.assertIn(row["severity"], ("none", "light", "moderate"))
@@ -103,7 +120,10 @@ class Edr(unittest.TestCase):
         V = point.true_airspeed_ftps
         w = gustload.edr_from_wind(study["wg_ftps"], 0.02, V)
         self.assertEqual(w["method"], "wind")
-        self.assertEqual(len(w["edr_m23_per_s"]), 60)
+        self.assertEqual(len(w["windows"]), 60)
+        # Consecutive windows of 500 samples (10 s at 0.02 s): first and last sample times.
+        self.assertAlmostEqual(w["windows"][1]["t_start_s"], w["windows"][0]["t_end_s"] + 0.02,
+                               delta=1e-9)
         self.assertAlmostEqual(w["mean_edr_m23_per_s"], 0.3, delta=0.015)
         a = gustload.edr_from_acceleration(study["loads_g"][0, 0], 0.02, V,
                                            study["discrete"][0], 0.0)
