@@ -27,6 +27,24 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+TEST(CliSimulate, HumanTextRoundsTimesWhileTheCsvKeepsThemExact) {
+  // t_1561 = 1561 * 0.02 s is the double 31.220000000000002 (shortest round-trip form): the CSV
+  // must keep it (it reads back exactly); the confirmation, human text, prints as many decimals
+  // as h = 0.02 s has (apps/text_table.hpp, time_decimals).
+  const TempDir dir;
+  const std::string csv = dir.path("loads.csv");
+  const auto r = run_cli(
+      "simulate --condition R191-06 --model 1 --wind dryden:6,1750 --dt 0.02 "
+      "--duration 31.22 --out " +
+      csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1562 samples (h = 0.02 s, 0.00 .. 31.22 s)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("31.220000000000002"), std::string::npos) << r.err;
+  const auto lines = lines_of(read_file(csv));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().substr(0, lines.back().find(',')), "31.220000000000002");
+}
+
 TEST(CliSimulate, StreamedCsvHoldsTheOneShotStudyAcrossBlockBoundaries) {
   // 150001 samples: three blocks of 65536 and a partial one. Model 4 at h = 1e-3 s runs in the
   // delta form, model 1 as its difference equation. Every row must be the library's one-shot

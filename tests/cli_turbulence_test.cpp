@@ -108,6 +108,25 @@ TEST(CliHazard, RowsAndRollingRmsAgreeAndThresholdsClassify) {
   EXPECT_NE(bad.err.find("increasing order"), std::string::npos) << bad.err;
 }
 
+TEST(CliHazard, AWindowLongerThanTheRecordDefinesOnlyThePeak) {
+  // 60 s of wind, a 100 s window: no full window, so no rms, no time of it and no window extremes
+  // (null in JSON, "-" in the table: never NaN and never a 0 s time); the peak over the record is
+  // still defined.
+  const std::string options = "hazard --model 1 --window-s 100" + kTurbulence;
+  const auto j = run_cli(options + " --format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const Json row = Json::parse(j.out)["rows"][0];
+  for (const char* key : {"rms_max_g", "t_rms_max_s", "window_max_g", "window_min_g"})
+    EXPECT_TRUE(row[key].is_null()) << key;
+  EXPECT_GT(row["peak_abs_g"].get<double>(), 0.0);
+  const auto text = run_cli(options);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_EQ(text.out.find("nan"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("cg 0            -            -            -            -"),
+            std::string::npos)
+      << text.out;
+}
+
 TEST(CliHazard, CabinModeNamesTheWorstZoneAtAnEnd) {
   const auto r = run_cli("hazard --model 1 --model 4 --lag 20 --cabin --step-ft 5 --format json" +
                          kTurbulence);
