@@ -24,6 +24,24 @@ bool iequals(std::string_view a, std::string_view b) {
          });
 }
 
+// in_range(q, v) with the table look-up hoisted out of a row loop: a finite value inside [min, max]
+// of a quantity that need not be whole is in range; anything else is decided by in_range itself.
+class RangeCheck {
+ public:
+  explicit RangeCheck(Quantity q) : q_(q) {
+    const QuantityInfo& info = quantity_info(q);
+    min_ = info.min, max_ = info.max, fast_ = !info.integer;
+  }
+  bool operator()(double v) const {
+    return (fast_ && std::isfinite(v) && v >= min_ && v <= max_) || in_range(q_, v);
+  }
+
+ private:
+  Quantity q_;
+  double min_, max_;
+  bool fast_;
+};
+
 }  // namespace
 
 std::string RecordColumn::label() const {
@@ -96,38 +114,24 @@ double UniformResampler::first_output_time() const {
 
 void UniformResampler::add(double t_s, std::span<const double> values) {
   GUSTLOAD_ASSERT(values.size() == out_.size(), "resampler channel count");
-  // Grid times within 1e-9 h of a sample count as on it (times written with finite precision).
-  const double tol = 1e-9;
   const std::size_t channels = out_.size();
   if (count_ == 0) {
     first_t_ = t_s;
-    first_index_ = static_cast<long long>(std::ceil((t_s - origin_) / h_ - tol));
+    first_index_ = static_cast<long long>(std::ceil((t_s - origin_) / h_ - kTolerance));
     next_index_ = first_index_;
     // A grid time that coincides with the first sample takes its value.
     const double tj = origin_ + static_cast<double>(next_index_) * h_;
-    if (std::abs(tj - t_s) <= tol * h_) {
+    if (std::abs(tj - t_s) <= kTolerance * h_) {
       for (std::size_t c = 0; c < channels; ++c) out_[c].push_back(values[c]);
       ++next_index_;
     }
-  } else {
-    GUSTLOAD_ASSERT(t_s > last_t_, "resampler times must increase");
-    // Locals: the members would be reloaded after every push_back (a double store may alias).
-    const double h = h_, origin = origin_, last_t = last_t_, span = t_s - last_t;
-    const double limit = t_s + tol * h;
-    long long j = next_index_;
-    for (double tj = origin + static_cast<double>(j) * h; tj <= limit;
-         tj = origin + static_cast<double>(++j) * h) {
-      const double w = std::clamp((tj - last_t) / span, 0.0, 1.0);
-      for (std::size_t c = 0; c < channels; ++c) {
-        const double last = last_values_[c];
-        out_[c].push_back(last + w * (values[c] - last));
-      }
-    }
-    next_index_ = j;
+    for (std::size_t c = 0; c < channels; ++c) last_values_[c] = values[c];
+    last_t_ = t_s;
+    ++count_;
+    return;
   }
-  for (std::size_t c = 0; c < channels; ++c) last_values_[c] = values[c];
-  last_t_ = t_s;
-  ++count_;
+  GUSTLOAD_ASSERT(t_s > last_t_, "resampler times must increase");
+  append<0>(t_s, values.data());
 }
 
 void UniformResampler::reserve(std::size_t samples) {
@@ -137,7 +141,7 @@ void UniformResampler::reserve(std::size_t samples) {
 IndexCheck::IndexCheck(const RecordReader& record, IndexLimits limits)
     : record_(record), limits_(std::move(limits)) {}
 
-void IndexCheck::add(double index, double t_s) {
+void IndexCheck::add_checked(double index, double t_s) {
   const std::size_t col = limits_.column;
   if (rows_ > 0) {
     // Built for messages only: nothing is allocated for a good row.
@@ -194,13 +198,18 @@ ResampledRecord read_resampled(RecordReader& record, const ResampleSpec& spec) {
   // pages). A hint only: the result is the same whatever the estimate.
   constexpr std::size_t kEstimateAfterRows = 256;
   double first_t = 0, last_t = 0;
+  const RangeCheck time_in_range(Quantity::time_stamp);
+  std::vector<std::optional<RangeCheck>> value_in_range;
+  for (const auto& v : spec.values) {
+    value_in_range.push_back(v.quantity ? std::optional(RangeCheck(*v.quantity)) : std::nullopt);
+  }
   while (record.next(row)) {
     if (std::isnan(row[0])) {
       record.fail(spec.index.column,
                   fmt::format("no {} in this row (an absent value)", spec.index.noun));
     }
     const double t = row[0] * spec.index_to_s + spec.time_offset_s;
-    if (!in_range(Quantity::time_stamp, t)) {
+    if (!time_in_range(t)) {
       record.fail(spec.index.column, fmt::format("time {} s is outside the accepted range {}", t,
                                                  range_text(Quantity::time_stamp)));
     }
@@ -220,7 +229,7 @@ ResampledRecord read_resampled(RecordReader& record, const ResampleSpec& spec) {
       if (std::isnan(row[c + 1])) continue;  // a gap of this column (missing_as_gaps)
       double v = row[c + 1] * col.scale;
       if (col.offset != 0) v += col.offset;
-      if (col.quantity && !in_range(*col.quantity, v)) {
+      if (value_in_range[c] && !(*value_in_range[c])(v)) {
         const QuantityInfo& q = quantity_info(*col.quantity);
         record.fail(col.column, fmt::format("{} = {} {} is out of range {} (a unit error?)", q.name,
                                             v, q.unit, range_text(q.quantity)));
@@ -232,7 +241,7 @@ ResampledRecord read_resampled(RecordReader& record, const ResampleSpec& spec) {
                                 "of {} s",
                                 t - r.last_time(), r.last_time(), spec.index.max_gap_s));
       }
-      r.add(t, std::span<const double>(&v, 1));
+      r.add(t, v);
     }
   }
   check.finish();
@@ -267,7 +276,12 @@ ResampledRecord read_resampled(RecordReader& record, const ResampleSpec& spec) {
   for (auto& r : resamplers) {
     const std::vector<double>& v = r.output()[0];
     const auto skip = static_cast<std::ptrdiff_t>(first - r.first_index());
-    out.values.emplace_back(v.begin() + skip, v.begin() + skip + (last - first + 1));
+    const auto n = static_cast<std::ptrdiff_t>(last - first + 1);
+    if (skip == 0 && n == static_cast<std::ptrdiff_t>(v.size())) {
+      out.values.push_back(std::move(r.output()[0]));  // the whole output: moved, not copied
+    } else {
+      out.values.emplace_back(v.begin() + skip, v.begin() + skip + n);
+    }
   }
   return out;
 }

@@ -14,6 +14,7 @@
 // Every failure is an InputError naming the file, the row (line or index) and the column.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -102,6 +103,8 @@ class UniformResampler {
   UniformResampler(double dt_s, double origin_s, std::size_t channels);
   /// Adds a sample. The caller has checked t > last_time() (GUSTLOAD_ASSERT otherwise).
   void add(double t_s, std::span<const double> values);
+  /// The same for a resampler of one channel (inline: the row loop of read_resampled).
+  void add(double t_s, double value);
   bool empty() const { return count_ == 0; }
   std::size_t count() const { return count_; }  ///< samples added
   double first_time() const { return first_t_; }
@@ -121,7 +124,44 @@ class UniformResampler {
   long long first_index_ = 0, next_index_ = 0;
   std::vector<double> last_values_;
   std::vector<std::vector<double>> out_;
+  // Grid times within kTolerance h of a sample count as on it (times written with finite
+  // precision).
+  static constexpr double kTolerance = 1e-9;
+  // Every grid time in (last_time(), t_s] (within the tolerance), interpolated linearly from the
+  // previous sample's values to `values`; then t_s and `values` become the previous sample.
+  // Channels: the channel count when known at compile time (1: the row loop of a wind), else 0.
+  template <std::size_t Channels>
+  void append(double t_s, const double* values);
 };
+
+template <std::size_t Channels>
+inline void UniformResampler::append(double t_s, const double* values) {
+  // Locals: the members would be reloaded after every push_back (a double store may alias).
+  const double h = h_, origin = origin_, last_t = last_t_, span = t_s - last_t;
+  const double limit = t_s + kTolerance * h;
+  const std::size_t channels = Channels > 0 ? Channels : out_.size();
+  long long j = next_index_;
+  for (double tj = origin + static_cast<double>(j) * h; tj <= limit;
+       tj = origin + static_cast<double>(++j) * h) {
+    const double w = std::clamp((tj - last_t) / span, 0.0, 1.0);
+    for (std::size_t c = 0; c < channels; ++c) {
+      const double last = last_values_[c];
+      out_[c].push_back(last + w * (values[c] - last));
+    }
+  }
+  next_index_ = j;
+  for (std::size_t c = 0; c < channels; ++c) last_values_[c] = values[c];
+  last_t_ = t_s;
+  ++count_;
+}
+
+inline void UniformResampler::add(double t_s, double value) {
+  if (count_ == 0 || out_.size() != 1 || !(t_s > last_t_)) {
+    add(t_s, std::span<const double>(&value, 1));  // the first sample, or the assertion's message
+    return;
+  }
+  append<1>(t_s, &value);
+}
 
 /// The index column (time or distance flown) of a record and its limits, as IndexCheck and
 /// read_resampled() use them; the names (string literals) only shape the messages.
@@ -152,7 +192,22 @@ class IndexCheck {
   IndexLimits limits_;
   std::size_t rows_ = 0;
   double previous_index_ = 0, first_t_ = 0, previous_t_ = 0;
+  // The first row, and every row that fails a check (the message), out of line.
+  void add_checked(double index, double t_s);
 };
+
+// A row that passes every check, inline: the negation of each failure condition of add_checked,
+// so a NaN (no comparison true) takes the checked path too.
+inline void IndexCheck::add(double index, double t_s) {
+  if (rows_ > 0 && index > previous_index_ && !(t_s - previous_t_ > limits_.max_gap_s) &&
+      !((t_s - first_t_) / limits_.dt_s >= limits_.max_samples) && t_s > previous_t_) {
+    previous_index_ = index;
+    previous_t_ = t_s;
+    ++rows_;
+    return;
+  }
+  add_checked(index, t_s);
+}
 
 /// A value column read by read_resampled(): output = value * scale (+ offset, added only when
 /// nonzero, so a -0 in the file stays -0).
