@@ -126,6 +126,8 @@ struct Scratch {
   // Direct path: per model and station the fields of DirectField, one vector each:
   // [model][station][field][lane] (kMaxDirect stations).
   AlignedVector<double> direct;
+  AlignedVector<double> knot_lines;  // screening: 4 x G x W, the lines at the knots (up, lo)
+  AlignedVector<double> screen_out;  // screening: (3 + K / kSub) x W, sums and flags
   void prepare(int models, int w) {
     width = w;
     u.assign(static_cast<std::size_t>(H + K + 1) * w, 0.0);
@@ -136,6 +138,8 @@ struct Scratch {
     tp.assign(tc.size(), 0.0);
     st.assign(static_cast<std::size_t>(w) * models, StatState{});
     direct.assign(static_cast<std::size_t>(models) * kMaxDirect * kDirectFields * w, 0.0);
+    knot_lines.assign(static_cast<std::size_t>(4) * G * kMaxW, 0.0);
+    screen_out.assign(static_cast<std::size_t>(3 + K / kSub) * kMaxW, 0.0);
   }
 };
 
@@ -647,24 +651,22 @@ struct Kernel {
     }
   }
 
-  // Screened statistics of one model over a full block (every lane valid for all kb rows).
-  // Sub-blocks of kSub rows are flagged per lane against the lines at the block's start (lines
-  // only rise, so the flags are a superset of the candidates); flagged ones are rescanned, scalar.
-  GUSTLOAD_KERNEL void screened_block(const double* yc, const double* yp, int kb, std::size_t k0,
-                                      const Group& g, int model, Scratch& sc, const Shared& sh) {
+  // The vector pass of the screening over a block's rows: per sub-block of kSub rows, by how much
+  // the extremes of dn at the knots exceed the lines at the knots (at: [up0, up1, lo0, lo1][g]
+  // [lane]), per lane (flags[b] > 0: exceeded somewhere; a difference is > 0 exactly when the
+  // comparison holds, and two equal infinities give NaN, which vmax passes over, as the
+  // comparison is false), and the block's centred sums (sums: scc, scp, spp). Differences and
+  // vmax, not comparisons: GCC 12 broke the comparisons' OR into scalars, lane by lane after
+  // every sub-block (most of the screening's time at 100 stations). Out of line
+  // (OutOfLine<W>::screen), as the statistics' row loops.
+  GUSTLOAD_KERNEL void screen_rows(const double* yc, const double* yp, int kb, const double* knot,
+                                   const double* at, double* sums, double* flags) {
     V up0[G], up1[G], lo0[G], lo1[G];
-    for (int l = 0; l < W; ++l) {
-      const StatState* s =
-          l < g.lanes ? &sc.st[static_cast<std::size_t>(l) * sh.models + model] : nullptr;
-      for (int q = 0; q < G; ++q) {
-        up0[q][l] = s ? s->up_at0[q] : kInf;
-        up1[q][l] = s ? s->up_at1[q] : kInf;
-        lo0[q][l] = s ? s->lo_at0[q] : -kInf;
-        lo1[q][l] = s ? s->lo_at1[q] : -kInf;
-      }
+    for (int q = 0; q < G; ++q) {
+      up0[q] = load(at + (0 * G + q) * W), up1[q] = load(at + (1 * G + q) * W);
+      lo0[q] = load(at + (2 * G + q) * W), lo1[q] = load(at + (3 * G + q) * W);
     }
     V scc = V{}, scp = V{}, spp = V{};
-    Mask flags[K / kSub];
     const int subs = (kb + kSub - 1) / kSub;
     for (int b = 0; b < subs; ++b) {
       V mx[G + 1], mn[G + 1];
@@ -674,7 +676,7 @@ struct Kernel {
         const V c = load(yc + k * W), p = load(yp + k * W);
 #pragma GCC unroll 8
         for (int i = 0; i <= G; ++i) {
-          const V f = c + sh.knot[i] * p;
+          const V f = c + knot[i] * p;
           mx[i] = vmax(f, mx[i]);
           mn[i] = vmin(f, mn[i]);
           if (i == G / 2) {  // knot[G/2] = d_mid: the centre of the sums
@@ -684,23 +686,48 @@ struct Kernel {
         }
         spp += p * p;
       }
-      Mask flag = Mask{};
+      V flag = V{};
 #pragma GCC unroll 8
       for (int q = 0; q < G; ++q) {
-        flag |= (mx[q] > up0[q]) | (mx[q + 1] > up1[q]) | (mn[q] < lo0[q]) | (mn[q + 1] < lo1[q]);
+        flag = vmax(mx[q] - up0[q], flag);
+        flag = vmax(mx[q + 1] - up1[q], flag);
+        flag = vmax(lo0[q] - mn[q], flag);
+        flag = vmax(lo1[q] - mn[q + 1], flag);
       }
-      flags[b] = flag;
+      store(flags + b * W, flag);
     }
-    Mask any = Mask{};
-    for (int b = 0; b < subs; ++b) any |= flags[b];
+    store(sums, scc);
+    store(sums + W, scp);
+    store(sums + 2 * W, spp);
+  }
+
+  // Screened statistics of one model over a full block (every lane valid for all kb rows).
+  // Sub-blocks of kSub rows are flagged per lane against the lines at the block's start (lines
+  // only rise, so the flags are a superset of the candidates); flagged ones are rescanned, scalar.
+  GUSTLOAD_KERNEL void screened_block(const double* yc, const double* yp, int kb, std::size_t k0,
+                                      const Group& g, int model, Scratch& sc, const Shared& sh) {
+    double* at = sc.knot_lines.data();  // [up0, up1, lo0, lo1][g][lane]
+    for (int l = 0; l < W; ++l) {
+      const StatState* s =
+          l < g.lanes ? &sc.st[static_cast<std::size_t>(l) * sh.models + model] : nullptr;
+      for (int q = 0; q < G; ++q) {
+        at[(0 * G + q) * W + l] = s ? s->up_at0[q] : kInf;
+        at[(1 * G + q) * W + l] = s ? s->up_at1[q] : kInf;
+        at[(2 * G + q) * W + l] = s ? s->lo_at0[q] : -kInf;
+        at[(3 * G + q) * W + l] = s ? s->lo_at1[q] : -kInf;
+      }
+    }
+    double* sums = sc.screen_out.data();  // scc, scp, spp, then the flags of each sub-block
+    double* flags = sums + 3 * W;
+    OutOfLine<W>::screen(yc, yp, kb, sh.knot, at, sums, flags);
+    const int subs = (kb + kSub - 1) / kSub;
     for (int l = 0; l < g.lanes; ++l) {
       StatState& s = sc.st[static_cast<std::size_t>(l) * sh.models + model];
-      neumaier(s.scc, s.ccc, scc[l]);
-      neumaier(s.scp, s.ccp, scp[l]);
-      neumaier(s.spp, s.cpp, spp[l]);
-      if (any[l] == 0) continue;
+      neumaier(s.scc, s.ccc, sums[l]);
+      neumaier(s.scp, s.ccp, sums[W + l]);
+      neumaier(s.spp, s.cpp, sums[2 * W + l]);
       for (int b = 0; b < subs; ++b) {
-        if (flags[b][l] == 0) continue;
+        if (!(flags[b * W + l] > 0)) continue;
         scalar_screened(yc, yp, l, b * kSub, std::min(kb, (b + 1) * kSub), k0, s,
                         g.stats[l] + model * sh.station_count, sh, false);
       }
@@ -976,18 +1003,25 @@ struct Kernel {
 
 #undef GUSTLOAD_KERNEL
 
-#define GUSTLOAD_OUT_OF_LINE(width, target_attribute)                                           \
-  template <>                                                                                   \
-  struct OutOfLine<width> {                                                                     \
-    template <int N, int S, bool Tail, bool Tracked>                                            \
-    target_attribute __attribute__((noinline)) static void stats(const Kernel<width>::Block& b, \
-                                                                 const ModelView& mv,           \
-                                                                 const double* d, double* st) { \
-      using K = Kernel<width>;                                                                  \
-      using Acc =                                                                               \
-          std::conditional_t<Tracked, K::TrackedStats<S, Tail>, K::SubBlockStats<S, Tail>>;     \
-      K::stats_block<N, Acc>(b, mv, d, st);                                                     \
-    }                                                                                           \
+#define GUSTLOAD_OUT_OF_LINE(width, target_attribute)                                             \
+  template <>                                                                                     \
+  struct OutOfLine<width> {                                                                       \
+    template <int N, int S, bool Tail, bool Tracked>                                              \
+    target_attribute __attribute__((noinline)) static void stats(const Kernel<width>::Block& b,   \
+                                                                 const ModelView& mv,             \
+                                                                 const double* d, double* st) {   \
+      using K = Kernel<width>;                                                                    \
+      using Acc =                                                                                 \
+          std::conditional_t<Tracked, K::TrackedStats<S, Tail>, K::SubBlockStats<S, Tail>>;       \
+      K::stats_block<N, Acc>(b, mv, d, st);                                                       \
+    }                                                                                             \
+    target_attribute __attribute__((noinline)) static void screen(const double* yc,               \
+                                                                  const double* yp, int kb,       \
+                                                                  const double* knot,             \
+                                                                  const double* at, double* sums, \
+                                                                  double* flags) {                \
+      Kernel<width>::screen_rows(yc, yp, kb, knot, at, sums, flags);                              \
+    }                                                                                             \
   };
 GUSTLOAD_OUT_OF_LINE(8, __attribute__((target("arch=x86-64-v4"))))
 GUSTLOAD_OUT_OF_LINE(4, __attribute__((target("arch=x86-64-v3"))))
