@@ -252,6 +252,14 @@ void CsvReader::select(std::vector<std::size_t> columns, bool allow_missing) {
 
 bool CsvReader::next(std::span<double> values) {
   GUSTLOAD_ASSERT(values.size() >= selected_count_, "values span shorter than the selection");
+  if (!pending_) {
+    if (const char* past = parse_plain_row(values)) {
+      begin_ = static_cast<std::size_t>(past - buffer_.get());
+      ++line_;
+      ++rows_;
+      return true;
+    }
+  }
   std::string_view line;
   for (;;) {
     if (pending_) {
@@ -268,6 +276,31 @@ bool CsvReader::next(std::span<double> values) {
   if (!parse_row_fast(line, values)) parse_row_checked(line, values);
   ++rows_;
   return true;
+}
+
+const char* CsvReader::parse_plain_row(std::span<double> values) const {
+  const char* cur = buffer_.get() + begin_;
+  const char* const end = buffer_.get() + end_;
+  const std::size_t ncol = columns_.size();
+  for (std::size_t c = 0; c < ncol; ++c) {
+    const int slot = slot_of_column_[c];
+    if (slot < 0 || cur == end || !((*cur >= '0' && *cur <= '9') || *cur == '-')) return nullptr;
+    double value = 0;
+    const auto [ptr, ec] = std::from_chars(cur, end, value);
+    // The field must end inside the buffer (a number cut by the buffer's end ends at `end`).
+    if (ec != std::errc() || ptr == end || !std::isfinite(value)) return nullptr;
+    values[static_cast<std::size_t>(slot)] = value;
+    cur = ptr;
+    if (c + 1 < ncol) {
+      if (*cur != ',') return nullptr;
+      ++cur;
+    } else if (*cur == '\n') {
+      return cur + 1;
+    } else if (*cur == '\r' && cur + 1 < end && cur[1] == '\n') {
+      return cur + 2;
+    }
+  }
+  return nullptr;
 }
 
 // A row of plain numbers, "[sp]number[sp],[sp]number[sp]..." with the header's number of fields:

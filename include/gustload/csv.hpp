@@ -93,6 +93,12 @@ class CsvReader final : public RecordReader {
  private:
   bool read_line(std::string_view& line);  // next physical line, without the newline
   bool parse_row_fast(std::string_view line, std::span<double> values) const;
+  // The next line parsed straight from the buffer when it is a row of plain numbers with no
+  // blanks ("n,n,...,n\n" or "...\r\n", each selected field starting with a digit or '-', no
+  // skipped column): the end of the line found by the parse, not searched for first. The
+  // position past the line, or nullptr (nothing consumed) for anything else, which next() then
+  // reads the usual way.
+  const char* parse_plain_row(std::span<double> values) const;
   void parse_row_checked(std::string_view line, std::span<double> values) const;  // or throws
   void read_preamble();
   void parse_header(std::string_view line);
