@@ -5,13 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace gustload {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(RecordUnits, SpeedsInEverySpellingConvertToFeetPerSecond) {
   const double m = 1 / 0.3048, kt = 1852 / 3600.0 / 0.3048;
@@ -48,7 +47,7 @@ TEST(RecordUnits, SpeedsInEverySpellingConvertToFeetPerSecond) {
 }
 
 TEST(RecordUnits, AnglesRatesAccelerationsAndTimes) {
-  const double deg = kPi / 180;
+  const double deg = std::numbers::pi / 180;
   EXPECT_NEAR(*unit_factor(UnitKind::angle, "deg"), deg, 1e-17);
   EXPECT_NEAR(*unit_factor(UnitKind::angle, "degree"), deg, 1e-17);
   EXPECT_NEAR(*unit_factor(UnitKind::angle, "degrees"), deg, 1e-17);
