@@ -14,7 +14,7 @@ set_target_properties(gustload_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${GUSTLOAD_PYTHON_PACKAGE_DIR})
 target_link_libraries(gustload_python PRIVATE gustload::gustload fmt::fmt gustload_warnings)
 target_compile_definitions(gustload_python PRIVATE GUSTLOAD_VERSION="${PROJECT_VERSION}")
-set_target_properties(gustload_python PROPERTIES UNITY_BUILD ${GUSTLOAD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
+set_target_properties(gustload_python PROPERTIES UNITY_BUILD ${GUSTLOAD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 
 # The pure-Python part of the package, copied at configure time (re-copied when it changes).
 file(GLOB GUSTLOAD_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gustload/*.py)

@@ -29,9 +29,9 @@ function(gustload_add_test_executable name labels)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GUSTLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GUSTLOAD_CLI="${cli_path}")
-  # Batches of 12: two or three per executable, so both cores have one while each copy of
-  # GoogleTest's inline code serves a dozen sources.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ${GUSTLOAD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 12)
+  # Batches of 6: with two cores, several batches compile at once (batches of 12 made CI's
+  # sanitizer build slower: 728 s against 592 s for that stage, fresh clone, 16 Dec 2026).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${GUSTLOAD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 6)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
     PROPERTIES LABELS unit)
   if("cli" IN_LIST labels)
