@@ -37,6 +37,10 @@ void bind_hazard(py::module_& m) {
         }
         std::string json;
         std::vector<std::string> warnings;
+        // The per-sample series (t_s, one rolling rms per row) go to NumPy directly, not through
+        // the JSON text: for a long record that text would be hundreds of MB parsed back.
+        std::vector<double> t_s;
+        std::vector<std::vector<double>> rolling_rms_g;
         {
           py::gil_scoped_release release;
           const StudyResult r = run_study(aircraft, q);
@@ -45,11 +49,30 @@ void bind_hazard(py::module_& m) {
             const CabinGrid grid{*from_ft, *to_ft, step_ft};
             json = to_json(r, grid, cabin_hazard(r, grid, o));
           } else {
-            json = to_json(r, hazard(r, o));
+            HazardResult h = hazard(r, o);
+            t_s = std::move(h.t_s);
+            h.t_s.clear();
+            for (HazardRow& row : h.rows) {
+              rolling_rms_g.push_back(std::move(row.rolling_rms_g));
+              row.rolling_rms_g.clear();
+            }
+            json = to_json(r, h);
           }
         }
         warn(warnings);
-        return json_to_python(json);
+        py::object out = json_to_python(json);
+        if (!from_ft) {
+          py::dict d = out.cast<py::dict>();
+          const auto samples = static_cast<py::ssize_t>(t_s.size());
+          d["t_s"] = owning_array(std::move(t_s), {samples});
+          py::list series;
+          for (std::vector<double>& v : rolling_rms_g) {
+            const auto n = static_cast<py::ssize_t>(v.size());
+            series.append(owning_array(std::move(v), {n}));
+          }
+          d["rolling_rms_g"] = series;
+        }
+        return out;
       },
       "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a,
       "stations"_a = std::vector<std::string>{"cg"}, "wind"_a = "step:9.84@0.06", "dt_s"_a = 0.02,
