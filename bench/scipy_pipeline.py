@@ -169,6 +169,11 @@ def report(c, s, fmt, json_path=None):
     short_ratio = short_cost / batch_1
     stream_per_core = c["streaming_s_per_sample"] / batch_1
     stream_block_per_core = c["streaming_block_s_per_sample"] / batch_1
+    # Block pushes of B samples (B samples of latency) over the batch, per core; the smallest B
+    # within the 2x target (None if none is).
+    stream_sweep = {int(b): t / batch_1
+                    for b, t in c.get("streaming_block_sweep_s_per_sample", {}).items()}
+    stream_within_2x = min((b for b, r in stream_sweep.items() if r <= 2), default=None)
     csv_mb_s = c["csv_bytes"] / c["csv_s"] / 1e6
     # `gustload batch winds.npy` end to end (batch_files, one thread) over the engine alone.
     npy_ratio = c["npy_batch_1_thread_s"] / min(e1)
@@ -199,6 +204,9 @@ def report(c, s, fmt, json_path=None):
         "streaming_over_batch_per_core": stream_per_core,
         "streaming_block_over_batch_per_core": stream_block_per_core,
         "streaming_state_chain_ns": c["streaming_state_chain_s"] * 1e9,
+        "streaming_block_over_batch_per_core_by_block_samples":
+            {str(b): r for b, r in sorted(stream_sweep.items())},
+        "streaming_smallest_block_within_2x_samples": stream_within_2x,
         "short_record_cost_ratio": short_ratio,
         "csv_mb_per_s_per_core": csv_mb_s,
         "npy_end_to_end_over_engine": npy_ratio,
@@ -215,6 +223,9 @@ def report(c, s, fmt, json_path=None):
             "engine_short_records_1_thread": spread(c["engine_short_records_1_thread_reps_s"]),
             "streaming_per_sample": spread(c["streaming_reps_s_per_sample"]),
             "streaming_block_per_sample": spread(c["streaming_block_reps_s_per_sample"]),
+            "streaming_block_sweep_per_sample": {
+                b: spread(t)
+                for b, t in c.get("streaming_block_sweep_reps_s_per_sample", {}).items()},
             "csv": spread(c["csv_reps_s"]),
             "npy_batch_1_thread": spread(c["npy_batch_1_thread_reps_s"]),
         },
@@ -299,6 +310,12 @@ def report(c, s, fmt, json_path=None):
     print(f"  {'streaming, blocks of 64 samples, push + read':<54} "
           f"{c['streaming_block_s_per_sample'] * 1e9:>9.2f} ns/sample: "
           f"{stream_block_per_core:.2f}x")
+    if stream_sweep:
+        sweep = ", ".join(f"{b}: {r:.2f}x" for b, r in sorted(stream_sweep.items()))
+        within = (f"within 2x from blocks of {stream_within_2x} samples "
+                  f"({stream_within_2x * c['dt_s']:g} s of latency at h = {c['dt_s']} s)"
+                  if stream_within_2x else "no block size within 2x")
+        print(f"  {'streaming, blocks of B samples, push + read':<54} {sweep}; {within}")
     print(f"  {'streaming, push only (loads not read)':<54} "
           f"{c['streaming_push_only_s_per_sample'] * 1e9:>9.2f} ns/sample")
     print(f"  {'wind CSV file, 17-digit values (read_wind_file)':<54} {csv_mb_s:>9.0f} MB/s "
