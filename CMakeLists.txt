@@ -47,9 +47,24 @@ if(GUSTLOAD_BUILD_FUZZ)
   # CSV readers with a 4 KiB buffer (csv.hpp): fuzz inputs cross its end.
   add_compile_definitions(GUSTLOAD_CSV_BUFFER_BYTES=4096)
 endif()
+# Sanitizers instrument the product (the library, the CLI and, when fuzzing, every fuzz target:
+# gustload_instrumented), not the tests' own code: instrumenting a test batch at -O1 took 46 s of
+# compiling against 14 s (16 Dec 2026). Every executable links the
+# sanitizers' runtime, whose allocator also guards the buffers the tests hand to the library.
+# Tests see GUSTLOAD_SANITIZED (tests/CMakeLists.txt) to shorten their longest runs.
+set(GUSTLOAD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                            -fno-sanitize-recover=all)
+add_library(gustload_instrumented INTERFACE)
 if(GUSTLOAD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  if(GUSTLOAD_BUILD_FUZZ)
+    add_compile_options(${GUSTLOAD_SANITIZE_FLAGS})
+  else()
+    target_compile_options(gustload_instrumented INTERFACE ${GUSTLOAD_SANITIZE_FLAGS})
+  endif()
   add_link_options(-fsanitize=address,undefined)
+  # Eigen allocates by hand-aligned malloc under AddressSanitizer (__SANITIZE_ADDRESS__): every
+  # source, instrumented or not, must agree, or a vector allocated in one is freed by the other.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
 
 # One library target; every src/*.cpp belongs to it (globbed so parallel work needs no list edits).
@@ -83,7 +98,8 @@ else()
   set(GUSTLOAD_TOML tomlplusplus::tomlplusplus)
 endif()
 target_link_libraries(gustload PRIVATE fmt::fmt ${GUSTLOAD_TOML} netCDF::netcdf
-                      $<BUILD_INTERFACE:gustload_warnings> PUBLIC Eigen3::Eigen Threads::Threads)
+                      $<BUILD_INTERFACE:gustload_warnings>
+                      $<BUILD_INTERFACE:gustload_instrumented> PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(gustload PUBLIC cxx_std_20)
 # The report's embedded assets (uPlot from npm, the page's template, script and style; report/):
 # compiled into gustload itself, so the installed library needs nothing beside it. Needs npm.

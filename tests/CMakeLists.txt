@@ -28,7 +28,8 @@ function(gustload_add_test_executable name labels)
                         gustload_warnings netCDF::netcdf)  # tests write NetCDF (netcdf_support.hpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    GUSTLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GUSTLOAD_CLI="${cli_path}")
+    GUSTLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GUSTLOAD_CLI="${cli_path}"
+    $<$<BOOL:${GUSTLOAD_SANITIZE}>:GUSTLOAD_SANITIZED>)
   # Batches of 6: with two cores, several batches compile at once (batches of 12 made CI's
   # sanitizer build slower: 728 s against 592 s for that stage, fresh clone, 16 Dec 2026).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${GUSTLOAD_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 6)

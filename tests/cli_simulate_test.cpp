@@ -112,7 +112,7 @@ TEST(CliSimulate, LongRecordRunsInMemoryBoundedByTheWindNotTheOutput) {
   // (8 bytes a sample each) and the whole CSV text (~100 bytes a row): ~150 bytes a sample, 300
   // MB at 2 x 10^6. Streamed, only the wind record grows with the length (8 bytes a sample; 7.8
   // measured), plus one block (~3 MB) and the process (~15 MB).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(GUSTLOAD_SANITIZED)
   GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine make peak RSS meaningless";
 #endif
   const TempDir dir;

@@ -8,8 +8,8 @@
 // drifting one (rounding accumulating like a random walk, sqrt(10^7) * 1e-16 * gain) would leave
 // 1e-12 g long before the end; the error of the last tenth is also checked against the first.
 //
-// Under AddressSanitizer the record is shortened to 10^6 samples (compile-time,
-// __SANITIZE_ADDRESS__), and GUSTLOAD_LONG_RECORD_SAMPLES overrides the length.
+// Under the sanitizers (GUSTLOAD_SANITIZED, set by tests/CMakeLists.txt) the record is shortened
+// to 10^6 samples, and GUSTLOAD_LONG_RECORD_SAMPLES overrides the length.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,7 +31,7 @@ constexpr double kTolerance_g = 1e-12;
 
 std::size_t record_length() {
   if (const char* env = std::getenv("GUSTLOAD_LONG_RECORD_SAMPLES")) return std::stoull(env);
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(GUSTLOAD_SANITIZED)
   return 1'000'000;
 #else
   return 10'000'000;
