@@ -8,7 +8,7 @@ option(GUSTLOAD_BUILD_TESTS "Build the GoogleTest suite" ${GUSTLOAD_TOP_LEVEL})
 option(GUSTLOAD_BUILD_BENCH "Build the Google Benchmark programs" ${GUSTLOAD_TOP_LEVEL})
 option(GUSTLOAD_BUILD_APPS "Build the gustload command-line tool" ON)
 option(GUSTLOAD_INSTALL "Generate install rules" ${GUSTLOAD_TOP_LEVEL})
-option(GUSTLOAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GUSTLOAD_SANITIZE "Build the library and the CLI with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GUSTLOAD_WERROR "Treat warnings as errors" OFF)
 option(GUSTLOAD_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; implies GUSTLOAD_SANITIZE)" OFF)
 # The tests, the CLI and the Python module compile a few sources per compiler run: the inline code
@@ -47,13 +47,15 @@ if(GUSTLOAD_BUILD_FUZZ)
   # CSV readers with a 4 KiB buffer (csv.hpp): fuzz inputs cross its end.
   add_compile_definitions(GUSTLOAD_CSV_BUFFER_BYTES=4096)
 endif()
-# Sanitizers instrument the product (the library, the CLI and, when fuzzing, every fuzz target:
-# gustload_instrumented), not the tests' own code: instrumenting a test batch at -O1 took 46 s of
-# compiling against 14 s (16 Dec 2026). Every executable links the
-# sanitizers' runtime, whose allocator also guards the buffers the tests hand to the library.
-# Tests see GUSTLOAD_SANITIZED (tests/CMakeLists.txt) to shorten their longest runs.
-set(GUSTLOAD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
-                            -fno-sanitize-recover=all)
+# Sanitizers instrument the product (the library and the CLI: gustload_instrumented; under
+# GUSTLOAD_BUILD_FUZZ every source, fuzz targets included), not the tests' own code: instrumenting
+# a test batch at -O1 took 46 s of compiling against 14 s (16 Dec 2026). Every executable links the
+# sanitizers' runtime, so the library's accesses to heap buffers the tests allocate are checked;
+# a test's stack arrays and literals have no guard bytes, and inline code the tests and the library
+# share (Eigen, libstdc++, fmt) may be linked from the tests' unchecked copy: what the sanitizer
+# stage no longer sees (the fuzz targets, instrumented throughout, cover the parsers). Tests see
+# GUSTLOAD_SANITIZED (tests/CMakeLists.txt) to shorten their longest runs.
+set(GUSTLOAD_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
 add_library(gustload_instrumented INTERFACE)
 if(GUSTLOAD_SANITIZE)
   if(GUSTLOAD_BUILD_FUZZ)
@@ -61,6 +63,8 @@ if(GUSTLOAD_SANITIZE)
   else()
     target_compile_options(gustload_instrumented INTERFACE ${GUSTLOAD_SANITIZE_FLAGS})
   endif()
+  # Everywhere: the sanitizers' allocation and free stacks run through the tests' frames too.
+  add_compile_options(-fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   # Eigen allocates by hand-aligned malloc under AddressSanitizer (__SANITIZE_ADDRESS__): every
   # source, instrumented or not, must agree, or a vector allocated in one is freed by the other.

@@ -592,9 +592,9 @@ int compare_main(int argc, char** argv) {
   const auto stream_block_s = streaming_seconds(models, winds, stream_records, reps, true, 64);
   // Smaller blocks: what a real-time user trades between latency (B samples) and cost.
   std::vector<std::pair<std::size_t, std::vector<double>>> stream_sweep;
-  for (std::size_t block : {2, 4, 8, 16, 32}) {
-    stream_sweep.emplace_back(block,
-                              streaming_seconds(models, winds, stream_records, reps, true, block));
+  for (std::size_t block_samples : {2, 4, 8, 16, 32}) {
+    stream_sweep.emplace_back(
+        block_samples, streaming_seconds(models, winds, stream_records, reps, true, block_samples));
   }
   const double stream_floor_s =
       state_chain_s(StreamingEngine(models, kThreeStations).kernel(), std::max(20, 4 * reps));
@@ -680,9 +680,9 @@ int compare_main(int argc, char** argv) {
   j["streaming_push_only_s_per_sample"] = best_of(stream_push_s);
   j["streaming_block_s_per_sample"] = best_of(stream_block_s);
   j["streaming_block_samples"] = 64;
-  for (const auto& [block, t] : stream_sweep) {
-    j["streaming_block_sweep_s_per_sample"][std::to_string(block)] = best_of(t);
-    j["streaming_block_sweep_reps_s_per_sample"][std::to_string(block)] = t;
+  for (const auto& [block_samples, t] : stream_sweep) {
+    j["streaming_block_sweep_s_per_sample"][std::to_string(block_samples)] = best_of(t);
+    j["streaming_block_sweep_reps_s_per_sample"][std::to_string(block_samples)] = t;
   }
   j["streaming_block_sweep_s_per_sample"]["64"] = best_of(stream_block_s);
   j["streaming_block_sweep_reps_s_per_sample"]["64"] = stream_block_s;
@@ -820,7 +820,7 @@ void BM_StreamingBlock(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * B));
 }
-BENCHMARK(BM_StreamingBlock)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(64)->Arg(1024);
+BENCHMARK(BM_StreamingBlock)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Arg(1024);
 
 void BM_Memcpy(benchmark::State& state) {
   const std::size_t bytes = static_cast<std::size_t>(state.range(0)) << 20;

@@ -173,7 +173,7 @@ def report(c, s, fmt, json_path=None):
     # within the 2x target (None if none is).
     stream_sweep = {int(b): t / batch_1
                     for b, t in c.get("streaming_block_sweep_s_per_sample", {}).items()}
-    stream_within_2x = min((b for b, r in stream_sweep.items() if r <= 2), default=None)
+    stream_within_2x_samples = min((b for b, r in stream_sweep.items() if r <= 2), default=None)
     csv_mb_s = c["csv_bytes"] / c["csv_s"] / 1e6
     # `gustload batch winds.npy` end to end (batch_files, one thread) over the engine alone.
     npy_ratio = c["npy_batch_1_thread_s"] / min(e1)
@@ -206,7 +206,7 @@ def report(c, s, fmt, json_path=None):
         "streaming_state_chain_ns": c["streaming_state_chain_s"] * 1e9,
         "streaming_block_over_batch_per_core_by_block_samples":
             {str(b): r for b, r in sorted(stream_sweep.items())},
-        "streaming_smallest_block_within_2x_samples": stream_within_2x,
+        "streaming_smallest_block_within_2x_samples": stream_within_2x_samples,
         "short_record_cost_ratio": short_ratio,
         "csv_mb_per_s_per_core": csv_mb_s,
         "npy_end_to_end_over_engine": npy_ratio,
@@ -224,8 +224,9 @@ def report(c, s, fmt, json_path=None):
             "streaming_per_sample": spread(c["streaming_reps_s_per_sample"]),
             "streaming_block_per_sample": spread(c["streaming_block_reps_s_per_sample"]),
             "streaming_block_sweep_per_sample": {
-                b: spread(t)
-                for b, t in c.get("streaming_block_sweep_reps_s_per_sample", {}).items()},
+                b: spread(t) for b, t in sorted(
+                    c.get("streaming_block_sweep_reps_s_per_sample", {}).items(),
+                    key=lambda item: int(item[0]))},
             "csv": spread(c["csv_reps_s"]),
             "npy_batch_1_thread": spread(c["npy_batch_1_thread_reps_s"]),
         },
@@ -312,9 +313,9 @@ def report(c, s, fmt, json_path=None):
           f"{stream_block_per_core:.2f}x")
     if stream_sweep:
         sweep = ", ".join(f"{b}: {r:.2f}x" for b, r in sorted(stream_sweep.items()))
-        within = (f"within 2x from blocks of {stream_within_2x} samples "
-                  f"({stream_within_2x * c['dt_s']:g} s of latency at h = {c['dt_s']} s)"
-                  if stream_within_2x else "no block size within 2x")
+        within = (f"smallest block within 2x: {stream_within_2x_samples} samples "
+                  f"(a block spans {stream_within_2x_samples * c['dt_s']:g} s at h = {c['dt_s']} s)"
+                  if stream_within_2x_samples else "no block size within 2x")
         print(f"  {'streaming, blocks of B samples, push + read':<54} {sweep}; {within}")
     print(f"  {'streaming, push only (loads not read)':<54} "
           f"{c['streaming_push_only_s_per_sample'] * 1e9:>9.2f} ns/sample")

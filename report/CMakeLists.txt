@@ -50,6 +50,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(gustload_report_assets OBJECT ${report_assets_cpp})
+target_link_libraries(gustload_report_assets PRIVATE gustload_instrumented)  # part of gustload
 target_compile_features(gustload_report_assets PRIVATE cxx_std_20)
 
 # The headless-browser test of the report (tests/report_browser_test.mjs, playwright-core driving
