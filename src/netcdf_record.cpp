@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <string_view>
 
 #include "gustload/errors.hpp"
 #include "gustload/record_units.hpp"
@@ -141,6 +143,123 @@ std::string variable_name(int ncid, int varid) {
   return name;
 }
 
+// The classic formats' header (CDF-1, -2, -5: NetCDF User Guide, "File Format Specification")
+// walked before netCDF-C reads it: its counts (dimensions, attributes, variables, name and value
+// lengths) must fit in the file's bytes. netCDF-C sizes its tables by them first: a 106-byte file
+// claiming 168 million dimensions made it ask for 9 GB (libnetcdf 4.9, found by fuzzing
+// flight_data). A type it does not know ends the walk: netCDF-C then reports the header itself.
+void check_classic_header(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;  // nc_open reports it
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path, ec);
+  if (ec) {
+    std::fclose(f);
+    return;
+  }
+  unsigned char magic[4] = {};
+  std::uint64_t at = 0;
+  auto read = [&](unsigned char* out, std::size_t n) {
+    if (std::fread(out, 1, n, f) != n) return false;
+    at += n;
+    return true;
+  };
+  auto fail = [&](std::string_view what, std::uint64_t count) {
+    std::fclose(f);
+    throw InputError(
+        fmt::format("{}: not a readable NetCDF file: its header claims {} {} where {} bytes remain",
+                    path, count, what, file_bytes - std::min<std::uint64_t>(at, file_bytes)));
+  };
+  if (!read(magic, 4)) return static_cast<void>(std::fclose(f));
+  const int version = magic[3];
+  bool complete = true;  // the walk reached the end of the header
+  auto number = [&](std::size_t bytes) -> std::optional<std::uint64_t> {
+    unsigned char b[8] = {};
+    if (!read(b, bytes)) return std::nullopt;
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < bytes; ++i) v = v << 8 | b[i];
+    return v;
+  };
+  const std::size_t count_bytes = version == 5 ? 8 : 4;  // nelems, dim lengths, vsize
+  auto remaining = [&] { return file_bytes > at ? file_bytes - at : 0; };
+  // Skips `bytes` (padded to 4), refusing more than the file holds.
+  auto skip = [&](std::uint64_t bytes, std::string_view what) {
+    const std::uint64_t padded = bytes + (4 - bytes % 4) % 4;
+    if (bytes > remaining() || padded > remaining()) fail(what, bytes);
+    if (std::fseek(f, static_cast<long>(padded), SEEK_CUR) != 0) return false;
+    at += padded;
+    return true;
+  };
+  auto name = [&] {
+    const auto length = number(count_bytes);
+    return length && skip(*length, "bytes of a name");
+  };
+  // A list: tag and count, each entry at least min_entry bytes; false at the file's end.
+  auto list = [&](std::string_view what, std::uint64_t min_entry) -> std::optional<std::uint64_t> {
+    const auto tag = number(4);
+    const auto count = number(count_bytes);
+    if (!tag || !count) return std::nullopt;
+    if (*count > remaining() / min_entry) fail(what, *count);
+    return *count;
+  };
+  auto type_bytes = [](std::uint64_t type) -> std::uint64_t {
+    switch (type) {
+      case 1:
+      case 2:
+      case 7:
+        return 1;  // byte, char, ubyte
+      case 3:
+      case 8:
+        return 2;  // short, ushort
+      case 4:
+      case 5:
+      case 9:
+        return 4;  // int, float, uint
+      case 6:
+      case 10:
+      case 11:
+        return 8;  // double, int64, uint64
+      default:
+        return 0;
+    }
+  };
+  auto attributes = [&] {
+    const auto n = list("attributes", 2 * count_bytes + 4);
+    if (!n) return false;
+    for (std::uint64_t i = 0; i < *n; ++i) {
+      const auto type = name() ? number(4) : std::nullopt;
+      const auto values = type ? number(count_bytes) : std::nullopt;
+      if (!values) return false;
+      const std::uint64_t size = type_bytes(*type);
+      if (size == 0) return false;
+      if (*values > remaining() / size) fail("attribute values", *values);
+      if (!skip(*values * size, "bytes of attribute values")) return false;
+    }
+    return true;
+  };
+  if (!number(version == 5 ? 8 : 4)) complete = false;  // numrecs
+  if (complete) {
+    const auto dims = list("dimensions", 2 * count_bytes);
+    complete = dims.has_value();
+    for (std::uint64_t i = 0; complete && i < *dims; ++i) {
+      complete = name() && number(count_bytes).has_value();
+    }
+  }
+  complete = complete && attributes();
+  if (complete) {
+    const auto vars = list("variables", 4 * count_bytes + 12);
+    complete = vars.has_value();
+    for (std::uint64_t i = 0; complete && i < *vars; ++i) {
+      const auto ndims = name() ? number(count_bytes) : std::nullopt;
+      if (!ndims) break;
+      if (*ndims > remaining() / count_bytes) fail("dimensions of a variable", *ndims);
+      complete = skip(*ndims * count_bytes, "bytes of dimension ids") && attributes() &&
+                 number(4) && number(count_bytes) && number(version == 1 ? 4 : 8);
+    }
+  }
+  std::fclose(f);
+}
+
 }  // namespace
 
 bool is_netcdf_file(const std::string& path) {
@@ -162,6 +281,12 @@ NetcdfRecordReader::NetcdfRecordReader(std::string path) : path_(std::move(path)
   if (std::filesystem::is_directory(path_, ec)) {
     throw InputError(fmt::format("{}: is a directory, not a record file", path_));
   }
+  std::FILE* probe = std::fopen(path_.c_str(), "rb");
+  unsigned char magic[4] = {};
+  const bool classic = probe != nullptr && std::fread(magic, 1, 4, probe) == 4 && magic[0] == 'C' &&
+                       magic[1] == 'D' && magic[2] == 'F';
+  if (probe != nullptr) std::fclose(probe);
+  if (classic) check_classic_header(path_);
   const std::lock_guard lock(netcdf_mutex());
   const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {

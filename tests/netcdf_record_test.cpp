@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "cli_support.hpp"
@@ -152,6 +153,48 @@ TEST(NetcdfRecord, RefusesAFileWithoutTimeAndANonNetcdfFile) {
   EXPECT_NE(error_of([&] { open_record(fake); }).find(fake + ": cannot open as NetCDF"),
             std::string::npos);
   EXPECT_FALSE(is_netcdf_file(fake));
+}
+
+// A classic header whose counts exceed the file: netCDF-C sized its tables by them before reading
+// on (the fuzz reproducer below, 106 bytes of CDF-2 claiming 0x0a0a0a0a dimensions, asked for
+// 9 GB). Refused first, naming the file and the count; a truncated but honest header is still
+// netCDF-C's to report, and valid files open (every other test here).
+TEST(NetcdfRecord, AClassicHeaderClaimingMoreEntriesThanTheFileHoldsIsRefusedBeforeReading) {
+  std::string reproducer("CDF\x02\x23\x2e\x00\x00\x00\x00\x00\x0a", 12);
+  reproducer += std::string(78, '\n');
+  reproducer += "z_cg\xdb [g]\n -0.8\n";
+  const std::string path = write_temp("oom.csv", reproducer);
+  EXPECT_TRUE(is_netcdf_file(path));
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { open_record(path); }, [&] { flight_sample_interval(path); }}) {
+    const std::string message = error_of(read);
+    EXPECT_NE(message.find(path + ": not a readable NetCDF file: its header claims 168430090 "
+                                  "dimensions where 90 bytes remain"),
+              std::string::npos)
+        << message;
+  }
+  // The walk accepts what netCDF-C writes in each classic format (attributes, 2-D variables).
+  for (const int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    NcFile f = aircraft_file(false);
+    f.classic_format = format;
+    const std::string valid = temp_path(fmt::format("classic{}.nc", format));
+    write_netcdf(valid, f);
+    const auto record = open_record(valid);
+    ASSERT_EQ(record->columns().size(), 3u) << format;  // t, TASX, ATTACK
+    EXPECT_EQ(record->columns()[2].label(), "ATTACK [degree]") << format;
+  }
+  // CDF-1, no dimensions or attributes, 2^31 - 1 variables in a 32-byte file.
+  const std::string variables(
+      "CDF\x01\0\0\0\0"
+      "\0\0\0\0\0\0\0\0"
+      "\0\0\0\0\0\0\0\0"
+      "\0\0\0\x0b\x7f\xff\xff\xff",
+      32);
+  const std::string many = write_temp("many.nc", variables);
+  EXPECT_NE(error_of([&] { open_record(many); })
+                .find(many + ": not a readable NetCDF file: its header claims 2147483647 "
+                             "variables where 0 bytes remain"),
+            std::string::npos);
 }
 
 TEST(NetcdfRecord, CfTimeUnitsOtherThanSecondsAreConverted) {

@@ -25,7 +25,8 @@ struct NcFile {
   std::vector<std::pair<std::string, std::size_t>> dimensions;
   std::vector<NcVariable> variables;
   std::vector<std::pair<std::string, std::string>> global_text;
-  bool netcdf4 = false;  ///< the HDF5-based format; default: classic
+  bool netcdf4 = false;    ///< the HDF5-based format; default: classic
+  int classic_format = 0;  ///< classic only: 0 (CDF-1), NC_64BIT_OFFSET or NC_64BIT_DATA
 };
 
 inline void nc_check(int status, const std::string& what) {
@@ -34,7 +35,9 @@ inline void nc_check(int status, const std::string& what) {
 
 inline void write_netcdf(const std::string& path, const NcFile& file) {
   int ncid = -1;
-  nc_check(nc_create(path.c_str(), NC_CLOBBER | (file.netcdf4 ? NC_NETCDF4 : 0), &ncid), path);
+  nc_check(nc_create(path.c_str(), NC_CLOBBER | (file.netcdf4 ? NC_NETCDF4 : file.classic_format),
+                     &ncid),
+           path);
   std::vector<std::pair<std::string, int>> dims;
   for (const auto& [name, length] : file.dimensions) {
     int id = -1;
