@@ -147,117 +147,108 @@ std::string variable_name(int ncid, int varid) {
 // walked before netCDF-C reads it: its counts (dimensions, attributes, variables, name and value
 // lengths) must fit in the file's bytes. netCDF-C sizes its tables by them first: a 106-byte file
 // claiming 168 million dimensions made it ask for 9 GB (libnetcdf 4.9, found by fuzzing
-// flight_data). A type it does not know ends the walk: netCDF-C then reports the header itself.
+// flight_data), a 23-byte one cut short inside a count 34 GB. So the header must also be whole. A
+// type netCDF-C does not know ends the walk: netCDF-C then reports the header itself.
 void check_classic_header(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return;  // nc_open reports it
   std::error_code ec;
   const auto file_bytes = std::filesystem::file_size(path, ec);
-  if (ec) {
-    std::fclose(f);
-    return;
-  }
-  unsigned char magic[4] = {};
+  std::FILE* f = ec ? nullptr : std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return;  // nc_open reports it
+  // The walk ends by returning (a type netCDF-C is left to refuse, or the header's end) or by
+  // throwing; the file is closed either way.
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{f};
   std::uint64_t at = 0;
-  auto read = [&](unsigned char* out, std::size_t n) {
-    if (std::fread(out, 1, n, f) != n) return false;
-    at += n;
-    return true;
-  };
+  auto remaining = [&] { return file_bytes > at ? file_bytes - at : 0; };
   auto fail = [&](std::string_view what, std::uint64_t count) {
-    std::fclose(f);
     throw InputError(
         fmt::format("{}: not a readable NetCDF file: its header claims {} {} where {} bytes remain",
-                    path, count, what, file_bytes - std::min<std::uint64_t>(at, file_bytes)));
+                    path, count, what, remaining()));
   };
-  if (!read(magic, 4)) return static_cast<void>(std::fclose(f));
-  const int version = magic[3];
-  bool complete = true;  // the walk reached the end of the header
-  auto number = [&](std::size_t bytes) -> std::optional<std::uint64_t> {
+  // A header cut short: netCDF-C reads the missing bytes as zeros and may size a table by them.
+  auto number = [&](std::size_t bytes) {
     unsigned char b[8] = {};
-    if (!read(b, bytes)) return std::nullopt;
+    if (std::fread(b, 1, bytes, f) != bytes) {
+      throw InputError(
+          fmt::format("{}: not a readable NetCDF file: its header is cut short at byte {} of {}",
+                      path, at + bytes, file_bytes));
+    }
+    at += bytes;
     std::uint64_t v = 0;
     for (std::size_t i = 0; i < bytes; ++i) v = v << 8 | b[i];
     return v;
   };
-  const std::size_t count_bytes = version == 5 ? 8 : 4;  // nelems, dim lengths, vsize
-  auto remaining = [&] { return file_bytes > at ? file_bytes - at : 0; };
-  // Skips `bytes` (padded to 4), refusing more than the file holds.
+  const std::uint64_t version = number(4) & 0xff;        // "CDF" and the version byte
+  const std::size_t count_bytes = version == 5 ? 8 : 4;  // nelems, lengths, dimids, vsize
+  // Skips `bytes` padded to 4, refusing more than the file holds.
   auto skip = [&](std::uint64_t bytes, std::string_view what) {
     const std::uint64_t padded = bytes + (4 - bytes % 4) % 4;
     if (bytes > remaining() || padded > remaining()) fail(what, bytes);
-    if (std::fseek(f, static_cast<long>(padded), SEEK_CUR) != 0) return false;
+    std::fseek(f, static_cast<long>(padded), SEEK_CUR);
     at += padded;
-    return true;
   };
-  auto name = [&] {
-    const auto length = number(count_bytes);
-    return length && skip(*length, "bytes of a name");
-  };
-  // A list: tag and count, each entry at least min_entry bytes; false at the file's end.
-  auto list = [&](std::string_view what, std::uint64_t min_entry) -> std::optional<std::uint64_t> {
-    const auto tag = number(4);
-    const auto count = number(count_bytes);
-    if (!tag || !count) return std::nullopt;
-    if (*count > remaining() / min_entry) fail(what, *count);
-    return *count;
+  auto name = [&] { skip(number(count_bytes), "bytes of a name"); };
+  // A list's tag and count, each entry at least min_entry bytes.
+  auto list = [&](std::string_view what, std::uint64_t min_entry) {
+    number(4);
+    const std::uint64_t count = number(count_bytes);
+    if (count > remaining() / min_entry) fail(what, count);
+    return count;
   };
   auto type_bytes = [](std::uint64_t type) -> std::uint64_t {
     switch (type) {
-      case 1:
+      case 1:  // byte, char, ubyte
       case 2:
       case 7:
-        return 1;  // byte, char, ubyte
-      case 3:
+        return 1;
+      case 3:  // short, ushort
       case 8:
-        return 2;  // short, ushort
-      case 4:
+        return 2;
+      case 4:  // int, float, uint
       case 5:
       case 9:
-        return 4;  // int, float, uint
-      case 6:
+        return 4;
+      case 6:  // double, int64, uint64
       case 10:
       case 11:
-        return 8;  // double, int64, uint64
+        return 8;
       default:
         return 0;
     }
   };
+  // false: a type netCDF-C does not know (it refuses the file itself).
   auto attributes = [&] {
-    const auto n = list("attributes", 2 * count_bytes + 4);
-    if (!n) return false;
-    for (std::uint64_t i = 0; i < *n; ++i) {
-      const auto type = name() ? number(4) : std::nullopt;
-      const auto values = type ? number(count_bytes) : std::nullopt;
-      if (!values) return false;
-      const std::uint64_t size = type_bytes(*type);
+    const std::uint64_t n = list("attributes", 2 * count_bytes + 4);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      name();
+      const std::uint64_t size = type_bytes(number(4));
+      const std::uint64_t values = number(count_bytes);
       if (size == 0) return false;
-      if (*values > remaining() / size) fail("attribute values", *values);
-      if (!skip(*values * size, "bytes of attribute values")) return false;
+      if (values > remaining() / size) fail("attribute values", values);
+      skip(values * size, "bytes of attribute values");
     }
     return true;
   };
-  if (!number(version == 5 ? 8 : 4)) complete = false;  // numrecs
-  if (complete) {
-    const auto dims = list("dimensions", 2 * count_bytes);
-    complete = dims.has_value();
-    for (std::uint64_t i = 0; complete && i < *dims; ++i) {
-      complete = name() && number(count_bytes).has_value();
-    }
+  number(version == 5 ? 8 : 4);  // numrecs
+  const std::uint64_t dims = list("dimensions", 2 * count_bytes);
+  for (std::uint64_t i = 0; i < dims; ++i) {
+    name();
+    number(count_bytes);
   }
-  complete = complete && attributes();
-  if (complete) {
-    const auto vars = list("variables", 4 * count_bytes + 12);
-    complete = vars.has_value();
-    for (std::uint64_t i = 0; complete && i < *vars; ++i) {
-      const auto ndims = name() ? number(count_bytes) : std::nullopt;
-      if (!ndims) break;
-      if (*ndims > remaining() / count_bytes) fail("dimensions of a variable", *ndims);
-      complete = skip(*ndims * count_bytes, "bytes of dimension ids") && attributes() &&
-                 number(4) && number(count_bytes) && number(version == 1 ? 4 : 8);
-    }
+  if (!attributes()) return;
+  const std::uint64_t vars = list("variables", 4 * count_bytes + 12);
+  for (std::uint64_t i = 0; i < vars; ++i) {
+    name();
+    const std::uint64_t ndims = number(count_bytes);
+    if (ndims > remaining() / count_bytes) fail("dimensions of a variable", ndims);
+    skip(ndims * count_bytes, "bytes of dimension ids");
+    if (!attributes()) return;
+    number(4);                     // nc_type
+    number(count_bytes);           // vsize
+    number(version == 1 ? 4 : 8);  // begin
   }
-  std::fclose(f);
 }
 
 }  // namespace

@@ -173,6 +173,14 @@ TEST(NetcdfRecord, AClassicHeaderClaimingMoreEntriesThanTheFileHoldsIsRefusedBef
               std::string::npos)
         << message;
   }
+  // CDF-5 cut short inside the dimension count (the second fuzz reproducer: netCDF-C read the
+  // missing byte as zero and asked for 34 GB).
+  const std::string cut =
+      write_temp("cut.nc", std::string("CDF\x05\0\0\0\0\0\0\0\0\0\0\0\x0a\0\0\0\x01\0\0\x02", 23));
+  EXPECT_NE(error_of([&] {
+              open_record(cut);
+            }).find(cut + ": not a readable NetCDF file: its header is cut short at byte 24 of 23"),
+            std::string::npos);
   // The walk accepts what netCDF-C writes in each classic format (attributes, 2-D variables).
   for (const int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
     NcFile f = aircraft_file(false);
