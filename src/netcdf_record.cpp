@@ -15,6 +15,7 @@
 #include <numeric>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "gustload/errors.hpp"
 #include "gustload/record_units.hpp"
@@ -147,21 +148,23 @@ std::string variable_name(int ncid, int varid) {
 // walked before netCDF-C reads it: its counts (dimensions, attributes, variables, name and value
 // lengths) must fit in the file's bytes. netCDF-C sizes its tables by them first: a 106-byte file
 // claiming 168 million dimensions made it ask for 9 GB (libnetcdf 4.9, found by fuzzing
-// flight_data), a 23-byte one cut short inside a count 34 GB. So the header must also be whole. A
-// type netCDF-C does not know ends the walk: netCDF-C then reports the header itself.
+// flight_data), a 23-byte one cut short inside a count 34 GB. So the header must also be whole,
+// and its types and dimension ids ones netCDF-C can size (it divided by zero otherwise).
 void check_classic_header(const std::string& path) {
   std::error_code ec;
   const auto file_bytes = std::filesystem::file_size(path, ec);
   std::FILE* f = ec ? nullptr : std::fopen(path.c_str(), "rb");
   if (f == nullptr) return;  // nc_open reports it
-  // The walk ends by returning (a type netCDF-C is left to refuse, or the header's end) or by
-  // throwing; the file is closed either way.
+  // The walk ends at the header's end or by throwing; the file is closed either way.
   struct Closer {
     std::FILE* f;
     ~Closer() { std::fclose(f); }
   } closer{f};
   std::uint64_t at = 0;
   auto remaining = [&] { return file_bytes > at ? file_bytes - at : 0; };
+  auto refuse = [&](std::string_view why) {
+    throw InputError(fmt::format("{}: not a readable NetCDF file: {}", path, why));
+  };
   auto fail = [&](std::string_view what, std::uint64_t count) {
     throw InputError(
         fmt::format("{}: not a readable NetCDF file: its header claims {} {} where {} bytes remain",
@@ -197,7 +200,11 @@ void check_classic_header(const std::string& path) {
     if (count > remaining() / min_entry) fail(what, count);
     return count;
   };
-  auto type_bytes = [](std::uint64_t type) -> std::uint64_t {
+  // The bytes of a value of the type. An unknown type (or CDF-5's in CDF-1, -2) is refused:
+  // netCDF-C divided by its zero size (SIGFPE in NC_check_vlen, found by fuzzing).
+  auto type_bytes = [&](std::uint64_t type) -> std::uint64_t {
+    if (type == 0 || type > (version == 5 ? 11u : 6u))
+      refuse(fmt::format("its header has a value of type {}, not a classic NetCDF type", type));
     switch (type) {
       case 1:  // byte, char, ubyte
       case 2:
@@ -218,34 +225,42 @@ void check_classic_header(const std::string& path) {
         return 0;
     }
   };
-  // false: a type netCDF-C does not know (it refuses the file itself).
   auto attributes = [&] {
     const std::uint64_t n = list("attributes", 2 * count_bytes + 4);
     for (std::uint64_t i = 0; i < n; ++i) {
       name();
       const std::uint64_t size = type_bytes(number(4));
       const std::uint64_t values = number(count_bytes);
-      if (size == 0) return false;
       if (values > remaining() / size) fail("attribute values", values);
       skip(values * size, "bytes of attribute values");
     }
-    return true;
   };
   number(version == 5 ? 8 : 4);  // numrecs
   const std::uint64_t dims = list("dimensions", 2 * count_bytes);
+  std::vector<std::uint64_t> dim_length(dims);
   for (std::uint64_t i = 0; i < dims; ++i) {
     name();
-    number(count_bytes);
+    dim_length[i] = number(count_bytes);  // 0: the record (unlimited) dimension
   }
-  if (!attributes()) return;
+  attributes();
   const std::uint64_t vars = list("variables", 4 * count_bytes + 12);
   for (std::uint64_t i = 0; i < vars; ++i) {
     name();
     const std::uint64_t ndims = number(count_bytes);
     if (ndims > remaining() / count_bytes) fail("dimensions of a variable", ndims);
-    skip(ndims * count_bytes, "bytes of dimension ids");
-    if (!attributes()) return;
-    number(4);                     // nc_type
+    // Known dimensions, the record one first if at all: a zero length further on made netCDF-C
+    // divide by zero too (NC_check_vlen).
+    for (std::uint64_t k = 0; k < ndims; ++k) {
+      const std::uint64_t id = number(count_bytes);
+      if (id >= dims) {
+        refuse(fmt::format("a variable of its header names dimension {} of {}", id, dims));
+      }
+      if (k > 0 && dim_length[id] == 0) {
+        refuse(fmt::format("a variable of its header has the record dimension in place {}", k + 1));
+      }
+    }
+    attributes();
+    type_bytes(number(4));         // nc_type
     number(count_bytes);           // vsize
     number(version == 1 ? 4 : 8);  // begin
   }
