@@ -395,6 +395,17 @@ NetcdfRecordReader::NetcdfRecordReader(std::string path) : path_(std::move(path)
           "{}, variable '{}': units '{}' are not a time: write CF units 'seconds since <date>'",
           path_, time_variable_, time_units_));
     }
+    // A classic file stores every time it declares (at least a byte each): a header declaring
+    // more steps than the file holds would have the times allocated from its word alone (a
+    // 232-byte file declaring 268 million steps: 2 GB; found by fuzzing flight_data).
+    std::error_code size_error;
+    const auto file_bytes = std::filesystem::file_size(path_, size_error);
+    if (classic && !size_error && steps > file_bytes) {
+      throw InputError(fmt::format(
+          "{}: not a readable NetCDF file: its time dimension '{}' declares {} steps in a {}-byte "
+          "file",
+          path_, dim_name, steps, file_bytes));
+    }
     time_s_.resize(steps);
     if (steps > 0) {
       const std::size_t start = 0;

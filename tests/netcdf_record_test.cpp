@@ -226,6 +226,34 @@ TEST(NetcdfRecord, AClassicHeaderClaimingMoreEntriesThanTheFileHoldsIsRefusedBef
                       "classic NetCDF type"),
       std::string::npos)
       << error_of([&] { open_record(fpe); });
+  // A time dimension of 268 million steps in a 232-byte file: the times were allocated from
+  // the header's word alone (2 GB; the fourth fuzz reproducer).
+  const std::string steps = write_temp(
+      "steps.nc", std::string("\x43\x44\x46\x01\x00\x00\x00\x00\x00\x00\x00\x0a\x00\x00\x00\x02\x00"
+                              "\x00\x00\x04\x54\x69\x6d\x65"
+                              "\x10\x00\x00\x04\x00\x00\x00\x04\x01\x00\x00\x00\x00\x00\x00\x00\x00"
+                              "\x00\x00\x0c\x00\x00\x00\x01"
+                              "\x00\x00\x00\x05\x9c\x01\x00\x00\x00\x00\x00\x00\x00\x00\x00\x02\x00"
+                              "\x00\x00\x04\x74\x65\x73\x74"
+                              "\x00\x00\x00\x0b\x00\x00\x00\x01\x00\x00\x00\x04\x54\x69\x6d\x65\x00"
+                              "\x00\x00\x01\x00\x00\x00\x00"
+                              "\x00\x00\x00\x0c\x00\x00\x00\x01\x00\x00\x00\x05\x75\x6e\x69\x74\x73"
+                              "\x00\x00\x00\x00\x00\x00\x02"
+                              "\x00\x00\x00\x18\x73\x65\x63\x6f\x6e\x64\x73\x20\x73\x69\x6e\x63\x65"
+                              "\x20\x32\x30\x32\x33\x2d\x30"
+                              "\x31\x2d\x30\x39\x00\x00\x00\x04\x00\x20\x00\x10\x00\x00\x01\x3c\x00"
+                              "\x00\x00\x02\x6e\x7a\x00\x00"
+                              "\x00\x00\x00\x01\x00\x00\x00\x00\x00\x00\x00\x0c\x00\x00\x00\x01\x00"
+                              "\x00\x00\x05\x75\x6e\x69\x74"
+                              "\x73\x00\x00\x00\x00\x00\x00\x02\x00\x00\x00\x01\x67\x04\x00\x00\x00"
+                              "\x00\x00\x05\x00\xfe\x00\x03"
+                              "\x66\x77\x64\x00\x05\x00\x00\x75\x6e\x65\x63\x69\x74\x73\x6f\x6e",
+                              232));
+  EXPECT_NE(error_of([&] { open_record(steps); })
+                .find(steps + ": not a readable NetCDF file: its time dimension 'Time' declares "
+                              "268435460 steps in a 232-byte file"),
+            std::string::npos)
+      << error_of([&] { open_record(steps); });
   // The walk accepts what netCDF-C writes in each classic format (attributes, 2-D variables).
   for (const int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
     NcFile f = aircraft_file(false);
