@@ -150,17 +150,23 @@ std::string variable_name(int ncid, int varid) {
 // claiming 168 million dimensions made it ask for 9 GB (libnetcdf 4.9, found by fuzzing
 // flight_data), a 23-byte one cut short inside a count 34 GB. So the header must also be whole,
 // and its types and dimension ids ones netCDF-C can size (it divided by zero otherwise).
-void check_classic_header(const std::string& path) {
+// Returns the file's size for a classic file, nothing for any other (nc_open then reports it).
+std::optional<std::uint64_t> check_classic_header(const std::string& path) {
   std::error_code ec;
   const auto file_bytes = std::filesystem::file_size(path, ec);
   std::FILE* f = ec ? nullptr : std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return;  // nc_open reports it
+  if (f == nullptr) return std::nullopt;
   // The walk ends at the header's end or by throwing; the file is closed either way.
   struct Closer {
     std::FILE* f;
     ~Closer() { std::fclose(f); }
   } closer{f};
-  std::uint64_t at = 0;
+  unsigned char magic[4] = {};
+  if (std::fread(magic, 1, 4, f) != 4 || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') {
+    return std::nullopt;
+  }
+  const int version = magic[3];
+  std::uint64_t at = 4;
   auto remaining = [&] { return file_bytes > at ? file_bytes - at : 0; };
   auto refuse = [&](std::string_view why) {
     throw InputError(fmt::format("{}: not a readable NetCDF file: {}", path, why));
@@ -183,7 +189,6 @@ void check_classic_header(const std::string& path) {
     for (std::size_t i = 0; i < bytes; ++i) v = v << 8 | b[i];
     return v;
   };
-  const std::uint64_t version = number(4) & 0xff;        // "CDF" and the version byte
   const std::size_t count_bytes = version == 5 ? 8 : 4;  // nelems, lengths, dimids, vsize
   // Skips `bytes` padded to 4, refusing more than the file holds.
   auto skip = [&](std::uint64_t bytes, std::string_view what) {
@@ -264,6 +269,7 @@ void check_classic_header(const std::string& path) {
     number(count_bytes);           // vsize
     number(version == 1 ? 4 : 8);  // begin
   }
+  return file_bytes;
 }
 
 }  // namespace
@@ -287,12 +293,7 @@ NetcdfRecordReader::NetcdfRecordReader(std::string path) : path_(std::move(path)
   if (std::filesystem::is_directory(path_, ec)) {
     throw InputError(fmt::format("{}: is a directory, not a record file", path_));
   }
-  std::FILE* probe = std::fopen(path_.c_str(), "rb");
-  unsigned char magic[4] = {};
-  const bool classic = probe != nullptr && std::fread(magic, 1, 4, probe) == 4 && magic[0] == 'C' &&
-                       magic[1] == 'D' && magic[2] == 'F';
-  if (probe != nullptr) std::fclose(probe);
-  if (classic) check_classic_header(path_);
+  const std::optional<std::uint64_t> classic_bytes = check_classic_header(path_);
   const std::lock_guard lock(netcdf_mutex());
   const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
   if (status != NC_NOERR) {
@@ -398,13 +399,11 @@ NetcdfRecordReader::NetcdfRecordReader(std::string path) : path_(std::move(path)
     // A classic file stores every time it declares (at least a byte each): a header declaring
     // more steps than the file holds would have the times allocated from its word alone (a
     // 232-byte file declaring 268 million steps: 2 GB; found by fuzzing flight_data).
-    std::error_code size_error;
-    const auto file_bytes = std::filesystem::file_size(path_, size_error);
-    if (classic && !size_error && steps > file_bytes) {
+    if (classic_bytes && steps > *classic_bytes) {
       throw InputError(fmt::format(
           "{}: not a readable NetCDF file: its time dimension '{}' declares {} steps in a {}-byte "
           "file",
-          path_, dim_name, steps, file_bytes));
+          path_, dim_name, steps, *classic_bytes));
     }
     time_s_.resize(steps);
     if (steps > 0) {
