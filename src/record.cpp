@@ -78,14 +78,33 @@ std::optional<std::string> RecordReader::directive(std::string_view key) const {
 
 std::vector<std::string> RecordReader::unknown_directive_warnings(
     std::span<const std::string_view> known) const {
+  // A recorder's header may carry dozens of its own directives: the first kListed are named
+  // (with a suggestion each), the rest counted in one more warning.
+  constexpr std::size_t kListed = 10;
   std::vector<std::string> out;
+  std::size_t unlisted = 0;
+  std::size_t first_unlisted_line = 0;
+  std::size_t last_unlisted_line = 0;
   for (const auto& d : directives()) {
     const bool is_known = std::any_of(known.begin(), known.end(),
                                       [&](std::string_view k) { return iequals(k, d.key); });
     if (is_known) continue;
+    if (out.size() == kListed) {
+      if (unlisted++ == 0) first_unlisted_line = d.line;
+      last_unlisted_line = d.line;
+      continue;
+    }
     const std::string where = d.line > 0 ? fmt::format("{}, line {}", path(), d.line) : path();
     out.push_back(fmt::format("{}: directive '{}: {}' is not one gustload reads: ignored{}", where,
                               d.key, d.value, did_you_mean(d.key, known)));
+  }
+  if (unlisted > 0) {
+    const std::string lines =
+        first_unlisted_line > 0
+            ? fmt::format(" (lines {} to {})", first_unlisted_line, last_unlisted_line)
+            : std::string();
+    out.push_back(fmt::format("{}: {} more directive{} that gustload does not read ignored{}",
+                              path(), unlisted, unlisted == 1 ? "" : "s", lines));
   }
   return out;
 }

@@ -18,6 +18,11 @@ std::optional<std::string> closest(std::string_view word, std::span<const String
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
   for (const auto& candidate : candidates) {
+    // The sizes' difference is a lower bound of the distance: a candidate it already rules out is
+    // not compared (same answer; a long word, e.g. a stray header line, then costs nothing).
+    const std::size_t size_gap = word.size() > candidate.size() ? word.size() - candidate.size()
+                                                                : candidate.size() - word.size();
+    if (size_gap >= best_distance) continue;
     const std::size_t d = edit_distance(word, candidate);
     if (d < best_distance) {
       best_distance = d;

@@ -29,6 +29,24 @@ std::vector<std::vector<double>> read_all(const std::string& path, std::size_t b
   return rows;
 }
 
+TEST(CsvReader, UnknownDirectivesAreWarnedOfTheFirstTenByNameTheRestCounted) {
+  // Lines 1-2 known or suggestible, then 24 directives of a recorder's own (lines 3-26).
+  std::string text = "# wg positive: up\n# wg positiv: down\n";
+  for (int i = 0; i < 24; ++i) text += fmt::format("# recorder field {}: {}\n", i, i);
+  text += "t [s],wg [ft/s]\n0,1\n1,2\n";
+  const auto path = write_temp("many_directives.csv", text);
+  CsvReader csv(path);
+  const std::array<std::string_view, 1> known = {"wg positive"};
+  const auto warnings = csv.unknown_directive_warnings(known);
+  ASSERT_EQ(warnings.size(), 11u);  // 10 named + 1 count of the 15 others
+  EXPECT_EQ(warnings[0], path + ", line 2: directive 'wg positiv: down' is not one gustload "
+                                "reads: ignored (did you mean 'wg positive'?)");
+  EXPECT_EQ(warnings[9], path + ", line 11: directive 'recorder field 8: 8' is not one gustload "
+                                "reads: ignored");
+  EXPECT_EQ(warnings[10],
+            path + ": 15 more directives that gustload does not read ignored (lines 12 to 26)");
+}
+
 TEST(CsvReader, ReadsHeaderUnitsCommentsAndDirectives) {
   const auto path = write_temp("basic.csv",
                                "\xEF\xBB\xBF# a wind file\r\n"

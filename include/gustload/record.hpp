@@ -85,7 +85,8 @@ class RecordReader {
   /// The value of the directive `key` (compared case-insensitively).
   std::optional<std::string> directive(std::string_view key) const;
   /// A warning for every directive whose key is not among `known` (a typo such as
-  /// "wg positiv: up" would silently lose the sign), with the closest known key suggested.
+  /// "wg positiv: up" would silently lose the sign), with the closest known key suggested: the
+  /// first 10 one each, any further ones counted in one more warning (with their lines).
   std::vector<std::string> unknown_directive_warnings(
       std::span<const std::string_view> known) const;
 };
