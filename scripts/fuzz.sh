@@ -60,6 +60,11 @@ run_target() {
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs"
   # Binary formats keep text seeds, turned into binary inputs in the work corpus.
   if [[ $t == npy_header ]]; then python3 fuzz/npy_seeds.py "fuzz/corpus/$t" "$dir/corpus/$t"; fi
+  # The file targets also read NetCDF (told by the first bytes): classic files made from their
+  # CSV seeds, so that mutations start inside the NetCDF reader too.
+  if [[ $t == flight_data || $t == wind_file ]]; then
+    python3 fuzz/netcdf_seeds.py "fuzz/corpus/$t" "$dir/corpus/$t"
+  fi
   local dict=()
   [[ -f "fuzz/$t.dict" ]] && dict=("-dict=fuzz/$t.dict")
   local runs=()

@@ -39,10 +39,12 @@ TEST(CsvReader, UnknownDirectivesAreWarnedOfTheFirstTenByNameTheRestCounted) {
   const std::array<std::string_view, 1> known = {"wg positive"};
   const auto warnings = csv.unknown_directive_warnings(known);
   ASSERT_EQ(warnings.size(), 11u);  // 10 named + 1 count of the 15 others
-  EXPECT_EQ(warnings[0], path + ", line 2: directive 'wg positiv: down' is not one gustload "
-                                "reads: ignored (did you mean 'wg positive'?)");
-  EXPECT_EQ(warnings[9], path + ", line 11: directive 'recorder field 8: 8' is not one gustload "
-                                "reads: ignored");
+  EXPECT_EQ(warnings[0], path +
+                             ", line 2: directive 'wg positiv: down' is not one gustload "
+                             "reads: ignored (did you mean 'wg positive'?)");
+  EXPECT_EQ(warnings[9], path +
+                             ", line 11: directive 'recorder field 8: 8' is not one gustload "
+                             "reads: ignored");
   EXPECT_EQ(warnings[10],
             path + ": 15 more directives that gustload does not read ignored (lines 12 to 26)");
 }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <limits>
 
@@ -431,6 +433,65 @@ TEST(NetcdfRecord, AFlightRecordReadsAsTheSameCsvDoesAndTakesItsRateFromTheChann
     EXPECT_NEAR(from_nc.dn_g[0][j], from_csv.dn_g[0][j], 1e-12) << j;
   }
   EXPECT_NEAR(from_nc.dn_g[0][1], -acc[1] / 9.80665, 1e-15);  // positive up flipped, in g
+}
+
+TEST(NetcdfRecord, ClassicFilesOfAnotherWriterReadAsTheCsvTheyWereMadeFrom) {
+  // fuzz/netcdf_seeds.py writes CDF-1 (Time the record dimension), CDF-2 (data as float, a
+  // high-rate copy) and CDF-5 (int64 times) byte by byte from the format specification, not
+  // through netCDF-C: each must pass the header walk and read as its CSV seed does, the same
+  // samples (CDF-2's float storage: to its rounding) or an InputError from both.
+  const testing::TempDir dir;
+  for (const char* target : {"wind_file", "flight_data"}) {
+    const std::string seeds = std::string(GUSTLOAD_SOURCE_DIR) + "/fuzz/corpus/" + target;
+    const std::string command =
+        "python3 " + testing::quoted(GUSTLOAD_SOURCE_DIR + std::string("/fuzz/netcdf_seeds.py")) +
+        " " + testing::quoted(seeds) + " " + testing::quoted(dir.path(target));
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    std::size_t files = 0, read = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path(target))) {
+      const std::string nc = entry.path().string();
+      const std::string stem = entry.path().stem().stem().string();  // gap.cdf2.nc -> gap
+      const int version = entry.path().stem().extension() == ".cdf2" ? 2 : 1;
+      const std::string csv = seeds + "/" + stem + ".csv";
+      ++files;
+      std::vector<double> from_csv, from_nc;
+      std::string csv_error, nc_error;
+      if (std::string(target) == "wind_file") {
+        WindContext ctx;  // the paper's grid and airspeed
+        ctx.dt_s = 0.02;
+        ctx.true_airspeed_ftps = 771;
+        csv_error = error_of([&] { from_csv = read_wind_file(csv, ctx).wg_ftps; });
+        nc_error = error_of([&] { from_nc = read_wind_file(nc, ctx).wg_ftps; });
+      } else {
+        FlightDataOptions o;
+        o.dt_s = 0.02;
+        const auto first_data = [](const std::string& path) {
+          const auto r = open_record(path);
+          return r->columns().at(1).name;  // the seeds' first column is t
+        };
+        csv_error = error_of([&] {
+          from_csv = read_flight_data(csv, {{"cg", 0, first_data(csv)}}, o).dn_g.at(0);
+        });
+        nc_error = error_of([&] {
+          from_nc = read_flight_data(nc, {{"cg", 0, first_data(nc)}}, o).dn_g.at(0);
+        });
+      }
+      ASSERT_EQ(csv_error.empty(), nc_error.empty())
+          << nc << ": " << nc_error << " / " << csv_error;
+      if (!nc_error.empty()) continue;
+      ++read;
+      ASSERT_EQ(from_nc.size(), from_csv.size()) << nc;
+      for (std::size_t j = 0; j < from_nc.size(); ++j) {
+        const double tolerance = version == 2 ? 1e-6 * std::max(1.0, std::abs(from_csv[j])) : 0;
+        ASSERT_NEAR(from_nc[j], from_csv[j], tolerance) << nc << ", sample " << j;
+      }
+    }
+    // Three versions of every seed that is a record: with the checked-in seeds of 16 Dec 2026,
+    // 30 files for each target, of which 21 (wind_file) and 18 (flight_data) read; the others
+    // are the seeds' own errors (gaps, times that do not increase, a bad sign directive).
+    EXPECT_GE(files, 30u) << target;
+    EXPECT_GE(read, 18u) << target;
+  }
 }
 
 TEST(NetcdfRecord, DeriveWindReadsNetcdfChannelsAsItReadsCsv) {

@@ -22,9 +22,10 @@ std::size_t recursive_distance(std::string_view a, std::string_view b) {
   if (b.empty()) return a.size();
   const auto low = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
   const std::size_t last = low(a.back()) == low(b.back()) ? 0 : 1;
-  return std::min({recursive_distance(a.substr(0, a.size() - 1), b) + 1,
-                   recursive_distance(a, b.substr(0, b.size() - 1)) + 1,
-                   recursive_distance(a.substr(0, a.size() - 1), b.substr(0, b.size() - 1)) + last});
+  return std::min(
+      {recursive_distance(a.substr(0, a.size() - 1), b) + 1,
+       recursive_distance(a, b.substr(0, b.size() - 1)) + 1,
+       recursive_distance(a.substr(0, a.size() - 1), b.substr(0, b.size() - 1)) + last});
 }
 
 // The rule of suggest.hpp, comparing every candidate: within max(1, size/3) edits of a word of 3
