@@ -8,7 +8,7 @@ becomes three files, one per classic version, laid out as the NetCDF User Guide'
 specification says and as research-aircraft files are (docs/flight-data.md): the time column `t`
 as the coordinate variable `Time(Time)` with units "seconds since 2024-01-01 00:00:00", every
 other column a variable along Time with its `units` and a `_FillValue` for absent cells,
-directives as global attributes `gustload_KEY`. The versions differ beyond their sizes of counts
+directives as global attributes `gustload_KEY` (spaces as '_'). The versions differ beyond their sizes of counts
 and offsets: CDF-1 makes Time the record (unlimited) dimension, as NCAR's files do; CDF-2 stores
 the data as float and adds a high-rate copy of the first data column, V2(Time, sps2); CDF-5 stores
 time as int64 when every time is whole. A CSV seed that is not a record (no header, text cells)
@@ -26,6 +26,13 @@ PACK = {NC_INT: ">i", NC_FLOAT: ">f", NC_DOUBLE: ">d", NC_INT64: ">q"}
 FILL = -99999.0
 
 
+# gustload's CSV rules (src/csv.cpp): a directive `# key: value` (a key of at most 40 letters,
+# digits, spaces, '_' or '-', a letter first) counts until the first data row; a number is one
+# optional sign, digits with an optional point, an optional exponent.
+DIRECTIVE = re.compile(r"#\s*([A-Za-z][A-Za-z0-9 _-]{0,39}?)\s*:\s*(.*)")
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
 def parse_csv(text):
     """(columns [(name, unit)], rows [[float or None]], directives [(key, value)]) or None."""
     columns, rows, directives = None, [], []
@@ -34,8 +41,8 @@ def parse_csv(text):
         if not line:
             continue
         if line.startswith("#"):
-            m = re.match(r"#\s*([^:]+):\s*(.*)", line)
-            if m and columns is None:
+            m = DIRECTIVE.fullmatch(line)
+            if m and not rows:
                 directives.append((m.group(1).strip(), m.group(2).strip()))
             continue
         cells = [c.strip().strip('"') for c in line.split(",")]
@@ -47,10 +54,9 @@ def parse_csv(text):
             continue
         if len(cells) != len(columns):
             return None
-        try:
-            rows.append([float(c) if c else None for c in cells])
-        except ValueError:
+        if any(c and not NUMBER.fullmatch(c) for c in cells):
             return None
+        rows.append([float(c) if c else None for c in cells])
     if not columns or len(rows) < 2 or not any(n.lower() == "t" for n, _ in columns):
         return None
     if any(v is not None and not math.isfinite(v) for r in rows for v in r):
@@ -103,7 +109,7 @@ class Writer:
             for (n, ids, atts, t, values), begin in zip(variables, begins):
                 per_record = math.prod(dims[i][1] for i in ids if i != record_dim)
                 vsize = per_record * SIZE[t]
-                vsize += -vsize % 4 if not (is_record(ids) and record_vars == 1) else 0
+                vsize += -vsize % 4  # stored as if padded, even for a lone record variable
                 out += self.name(n) + self.non_neg(len(ids))
                 out += b"".join(self.non_neg(i) for i in ids)
                 out += self.att_list(atts) + struct.pack(">i", t) + self.non_neg(vsize)
@@ -114,26 +120,27 @@ class Writer:
             return record_dim is not None and ids and ids[0] == record_dim
 
         record_vars = sum(1 for v in variables if is_record(v[1]))
-        fixed = [v for v in variables if not is_record(v[1])]
-        recs = [v for v in variables if is_record(v[1])]
         size = len(header([0] * len(variables)))
-        begins, fixed_data, position = {}, b"", size
-        for v in fixed:
-            begins[v[0]] = position
-            data = self.values(v[3], v[4])
-            fixed_data += data
-            position += len(data)
-        slices = []
-        for v in recs:
+        begins, fixed_data, position = [0] * len(variables), b"", size
+        for k, v in enumerate(variables):
+            if not is_record(v[1]):
+                begins[k] = position
+                data = self.values(v[3], v[4])
+                fixed_data += data
+                position += len(data)
+        slices, offset = [], 0
+        for k, v in enumerate(variables):
+            if not is_record(v[1]):
+                continue
             per_record = len(v[4]) // records
-            slices.append([self.values(v[3], v[4][r * per_record:(r + 1) * per_record])
-                           if record_vars > 1 else
-                           b"".join(struct.pack(PACK[v[3]], x)
-                                    for x in v[4][r * per_record:(r + 1) * per_record])
-                           for r in range(records)])
-            begins[v[0]] = position + sum(len(s[0]) for s in slices[:-1])
+            chunks = [v[4][r * per_record:(r + 1) * per_record] for r in range(records)]
+            # Each record's slice is padded to 4 bytes, unless it is the only record variable.
+            slices.append([self.values(v[3], c) if record_vars > 1 else
+                           b"".join(struct.pack(PACK[v[3]], x) for x in c) for c in chunks])
+            begins[k] = position + offset
+            offset += len(slices[-1][0])
         record_data = b"".join(b"".join(s[r] for s in slices) for r in range(records))
-        return header([begins[v[0]] for v in variables]) + fixed_data + record_data
+        return header(begins) + fixed_data + record_data
 
 
 def seed(version, columns, rows, directives):
@@ -152,9 +159,11 @@ def seed(version, columns, rows, directives):
                   time_type, time_values)]
     data_type = NC_FLOAT if version == 2 else NC_DOUBLE
     first_data = None
+    names = {"Time"}
     for i, (name, unit) in enumerate(columns):
-        if i == t_col or not name or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
-            continue
+        if i == t_col or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name) or name in names:
+            continue  # a name NetCDF or this layout cannot take twice
+        names.add(name)
         values = [FILL if r[i] is None else r[i] for r in rows]
         atts = [("_FillValue", data_type, [FILL])]
         if unit:
@@ -163,12 +172,13 @@ def seed(version, columns, rows, directives):
         first_data = first_data or (name, atts, values)
     if first_data is None:
         return None
-    if version == 2:  # a high-rate copy: two samples a step
+    if version == 2 and first_data[0] + "_2" not in names:  # a high-rate copy: two a step
         dims.append(("sps2", 2))
         name, atts, values = first_data
         variables.append((name + "_2", [0, 1], atts, data_type, [v for v in values for _ in (0, 1)]))
     gatts = [("title", NC_CHAR, "gustload fuzz seed")]
-    gatts += [("gustload_" + re.sub(r"\W+", "_", k.strip()), NC_CHAR, v) for k, v in directives]
+    # gustload reads gustload_KEY with '_' for the key's spaces; '-' is legal in NetCDF names.
+    gatts += [("gustload_" + k.replace(" ", "_"), NC_CHAR, v) for k, v in directives]
     return w.file(dims, record_dim, n if version == 1 else 0, gatts, variables)
 
 
@@ -176,11 +186,14 @@ def main():
     src, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
     for path in sorted(src.glob("*.csv")):
-        parsed = parse_csv(path.read_text(errors="replace"))
+        parsed = parse_csv(path.read_text(encoding="utf-8", errors="replace"))
         if parsed is None:
             continue
         for version in (1, 2, 5):
-            data = seed(version, *parsed)
+            try:
+                data = seed(version, *parsed)
+            except (OverflowError, struct.error):  # a value the version's types cannot hold
+                continue
             if data is not None:
                 (out / f"{path.stem}.cdf{version}.nc").write_bytes(data)
 

@@ -78,33 +78,39 @@ std::optional<std::string> RecordReader::directive(std::string_view key) const {
 
 std::vector<std::string> RecordReader::unknown_directive_warnings(
     std::span<const std::string_view> known) const {
-  // A recorder's header may carry dozens of its own directives: the first kListed are named
-  // (with a suggestion each), the rest counted in one more warning.
+  // A recorder's header may carry dozens of its own directives: a directive with a known key
+  // near it (a likely typo) is always named, of the others the first kListed, and the rest are
+  // counted in one more warning.
   constexpr std::size_t kListed = 10;
   std::vector<std::string> out;
-  std::size_t unlisted = 0;
-  std::size_t first_unlisted_line = 0;
-  std::size_t last_unlisted_line = 0;
+  std::size_t listed = 0, unlisted = 0, first_line = 0, last_line = 0;
   for (const auto& d : directives()) {
     const bool is_known = std::any_of(known.begin(), known.end(),
                                       [&](std::string_view k) { return iequals(k, d.key); });
     if (is_known) continue;
-    if (out.size() == kListed) {
-      if (unlisted++ == 0) first_unlisted_line = d.line;
-      last_unlisted_line = d.line;
+    const std::string suggestion = did_you_mean(d.key, known);
+    if (suggestion.empty() && listed == kListed) {
+      if (unlisted++ == 0) first_line = d.line;
+      last_line = d.line;
       continue;
     }
+    if (suggestion.empty()) ++listed;
     const std::string where = d.line > 0 ? fmt::format("{}, line {}", path(), d.line) : path();
     out.push_back(fmt::format("{}: directive '{}: {}' is not one gustload reads: ignored{}", where,
-                              d.key, d.value, did_you_mean(d.key, known)));
+                              d.key, d.value, suggestion));
   }
   if (unlisted > 0) {
-    const std::string lines =
-        first_unlisted_line > 0
-            ? fmt::format(" (lines {} to {})", first_unlisted_line, last_unlisted_line)
-            : std::string();
-    out.push_back(fmt::format("{}: {} more directive{} that gustload does not read ignored{}",
-                              path(), unlisted, unlisted == 1 ? "" : "s", lines));
+    const std::string where =
+        first_line == 0 ? path()
+        : first_line == last_line
+            ? fmt::format("{}, line {}", path(), first_line)
+            : fmt::format("{}, lines {} to {}", path(), first_line, last_line);
+    out.push_back(
+        unlisted == 1
+            ? fmt::format("{}: 1 more directive that is not one gustload reads: ignored", where)
+            : fmt::format("{}: {} more directives that are not ones gustload reads: "
+                          "ignored",
+                          where, unlisted));
   }
   return out;
 }

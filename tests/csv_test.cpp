@@ -29,24 +29,28 @@ std::vector<std::vector<double>> read_all(const std::string& path, std::size_t b
   return rows;
 }
 
-TEST(CsvReader, UnknownDirectivesAreWarnedOfTheFirstTenByNameTheRestCounted) {
-  // Lines 1-2 known or suggestible, then 24 directives of a recorder's own (lines 3-26).
-  std::string text = "# wg positive: up\n# wg positiv: down\n";
-  for (int i = 0; i < 24; ++i) text += fmt::format("# recorder field {}: {}\n", i, i);
+TEST(CsvReader, UnknownDirectivesBeyondTheTenthAreCountedUnlessNearAKnownOne) {
+  // Line 1 known; then 24 directives of a recorder's own (lines 2-25) with a typo at line 20.
+  std::string text = "# wg positive: up\n";
+  for (int i = 0; i < 24; ++i) {
+    text += i == 18 ? "# wg positiv: down\n" : fmt::format("# recorder field {}: {}\n", i, i);
+  }
   text += "t [s],wg [ft/s]\n0,1\n1,2\n";
   const auto path = write_temp("many_directives.csv", text);
   CsvReader csv(path);
   const std::array<std::string_view, 1> known = {"wg positive"};
   const auto warnings = csv.unknown_directive_warnings(known);
-  ASSERT_EQ(warnings.size(), 11u);  // 10 named + 1 count of the 15 others
-  EXPECT_EQ(warnings[0], path +
-                             ", line 2: directive 'wg positiv: down' is not one gustload "
-                             "reads: ignored (did you mean 'wg positive'?)");
-  EXPECT_EQ(warnings[9], path +
-                             ", line 11: directive 'recorder field 8: 8' is not one gustload "
-                             "reads: ignored");
-  EXPECT_EQ(warnings[10],
-            path + ": 15 more directives that gustload does not read ignored (lines 12 to 26)");
+  ASSERT_EQ(warnings.size(), 12u);  // 10 named, the typo, 1 count of the 13 others
+  EXPECT_EQ(warnings[0],
+            path + ", line 2: directive 'recorder field 0: 0' is not one gustload reads: ignored");
+  EXPECT_EQ(warnings[9],
+            path + ", line 11: directive 'recorder field 9: 9' is not one gustload reads: ignored");
+  EXPECT_EQ(warnings[10], path +
+                              ", line 20: directive 'wg positiv: down' is not one gustload "
+                              "reads: ignored (did you mean 'wg positive'?)");
+  EXPECT_EQ(warnings[11], path +
+                              ", lines 12 to 25: 13 more directives that are not ones gustload "
+                              "reads: ignored");
 }
 
 TEST(CsvReader, ReadsHeaderUnitsCommentsAndDirectives) {

@@ -444,8 +444,9 @@ TEST(NetcdfRecord, ClassicFilesOfAnotherWriterReadAsTheCsvTheyWereMadeFrom) {
   for (const char* target : {"wind_file", "flight_data"}) {
     const std::string seeds = std::string(GUSTLOAD_SOURCE_DIR) + "/fuzz/corpus/" + target;
     const std::string command =
-        "python3 " + testing::quoted(GUSTLOAD_SOURCE_DIR + std::string("/fuzz/netcdf_seeds.py")) +
-        " " + testing::quoted(seeds) + " " + testing::quoted(dir.path(target));
+        "/usr/bin/python3 " +
+        testing::quoted(GUSTLOAD_SOURCE_DIR + std::string("/fuzz/netcdf_seeds.py")) + " " +
+        testing::quoted(seeds) + " " + testing::quoted(dir.path(target));
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     std::size_t files = 0, read = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir.path(target))) {
@@ -478,6 +479,8 @@ TEST(NetcdfRecord, ClassicFilesOfAnotherWriterReadAsTheCsvTheyWereMadeFrom) {
       }
       ASSERT_EQ(csv_error.empty(), nc_error.empty())
           << nc << ": " << nc_error << " / " << csv_error;
+      // An error of the seed's data, not of the file's structure.
+      EXPECT_EQ(nc_error.find("not a readable NetCDF file"), std::string::npos) << nc_error;
       if (!nc_error.empty()) continue;
       ++read;
       ASSERT_EQ(from_nc.size(), from_csv.size()) << nc;
@@ -490,7 +493,7 @@ TEST(NetcdfRecord, ClassicFilesOfAnotherWriterReadAsTheCsvTheyWereMadeFrom) {
     // 30 files for each target, of which 21 (wind_file) and 18 (flight_data) read; the others
     // are the seeds' own errors (gaps, times that do not increase, a bad sign directive).
     EXPECT_GE(files, 30u) << target;
-    EXPECT_GE(read, 18u) << target;
+    EXPECT_GE(read, std::string(target) == "wind_file" ? 21u : 18u) << target;
   }
 }
 

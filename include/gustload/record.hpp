@@ -84,9 +84,9 @@ class RecordReader {
   std::size_t require_column(std::string_view name) const;
   /// The value of the directive `key` (compared case-insensitively).
   std::optional<std::string> directive(std::string_view key) const;
-  /// A warning for every directive whose key is not among `known` (a typo such as
-  /// "wg positiv: up" would silently lose the sign), with the closest known key suggested: the
-  /// first 10 one each, any further ones counted in one more warning (with their lines).
+  /// Warnings for the directives whose keys are not among `known` (a typo such as
+  /// "wg positiv: up" would silently lose the sign): one for each that is near a known key (named
+  /// with it) and for the first 10 others; further ones are counted in one more warning.
   std::vector<std::string> unknown_directive_warnings(
       std::span<const std::string_view> known) const;
 };
