@@ -6,8 +6,8 @@ file(GLOB GUSTLOAD_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.
 foreach(fuzz_source ${GUSTLOAD_FUZZERS})
   get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
   add_executable(${fuzz_name} ${fuzz_source})
-  target_link_libraries(${fuzz_name} PRIVATE gustload::gustload fmt::fmt gustload_warnings)
+  # netCDF: fuzz_support.hpp holds one NetCDF file open (hold_netcdf_file_table).
+  target_link_libraries(${fuzz_name} PRIVATE gustload::gustload fmt::fmt gustload_warnings
+                        netCDF::netcdf)
   target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The NetCDF target writes its files through the netCDF-C API itself.
-target_link_libraries(netcdf_record_fuzz PRIVATE netCDF::netcdf)

@@ -67,6 +67,7 @@ void check_record(const gustload::FlightRecord& r, std::size_t channels) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gustload::fuzz::hold_netcdf_file_table();  // inputs may be NetCDF files
   static gustload::fuzz::InputFile file("flight.csv");
   const std::string& path = file.write(data, size);
   gustload::fuzz::expect_result_or_input_error(

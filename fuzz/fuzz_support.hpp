@@ -7,6 +7,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <netcdf.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -101,6 +102,24 @@ class InputFile {
   std::string path_;
   int fd_ = -1;
 };
+
+/// Keeps one NetCDF file (in memory, never written) open for the life of the process. netCDF-C
+/// allocates its table of open files (65,536 pointers, 512 KiB) when a file opens while none is
+/// open, and frees it when the last one closes; under ASan each such allocation is a fresh
+/// mapping, its page faults and an unmapping with a TLB flush: 60-70% of the time of an input that
+/// is a NetCDF file (perf, netcdf_record on its classic inputs). With a file held open the table
+/// stays; what netCDF-C does with the input's own file is the same.
+inline void hold_netcdf_file_table() {
+  static const int held = [] {
+    int ncid = -1;
+    if (nc_create("gustload-fuzz-held.nc", NC_DISKLESS | NC_CLOBBER, &ncid) != NC_NOERR) {
+      std::fprintf(stderr, "fuzz: cannot create the in-memory NetCDF file\n");
+      std::abort();
+    }
+    return ncid;
+  }();
+  (void)held;
+}
 
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};

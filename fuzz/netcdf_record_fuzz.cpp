@@ -156,6 +156,7 @@ void read_every_row(const std::string& path, bool allow_missing) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gustload::fuzz::hold_netcdf_file_table();
   static gustload::fuzz::InputFile file("record.nc");
   FuzzedDataProvider in(data, size);
   const std::string& path = file.path();

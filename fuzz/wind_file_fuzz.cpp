@@ -43,6 +43,7 @@ void check_wind(const gustload::WindSeries& w, const gustload::WindContext& c) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  gustload::fuzz::hold_netcdf_file_table();  // inputs may be NetCDF files
   static gustload::fuzz::InputFile file("wind.csv");
   const std::string& path = file.write(data, size);
   if (size % 2 == 0) {
