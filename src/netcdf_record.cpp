@@ -208,27 +208,11 @@ std::optional<std::uint64_t> check_classic_header(const std::string& path) {
   // The bytes of a value of the type. An unknown type (or CDF-5's in CDF-1, -2) is refused:
   // netCDF-C divided by its zero size (SIGFPE in NC_check_vlen, found by fuzzing).
   auto type_bytes = [&](std::uint64_t type) -> std::uint64_t {
+    // byte, char, short, int, float, double; CDF-5 adds ubyte, ushort, uint, int64, uint64.
+    constexpr std::uint64_t kBytes[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
     if (type == 0 || type > (version == 5 ? 11u : 6u))
       refuse(fmt::format("its header has a value of type {}, not a classic NetCDF type", type));
-    switch (type) {
-      case 1:  // byte, char, ubyte
-      case 2:
-      case 7:
-        return 1;
-      case 3:  // short, ushort
-      case 8:
-        return 2;
-      case 4:  // int, float, uint
-      case 5:
-      case 9:
-        return 4;
-      case 6:  // double, int64, uint64
-      case 10:
-      case 11:
-        return 8;
-      default:
-        return 0;
-    }
+    return kBytes[type];
   };
   auto attributes = [&] {
     const std::uint64_t n = list("attributes", 2 * count_bytes + 4);
