@@ -65,6 +65,19 @@ if(GUSTLOAD_BUILD_TESTS)
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/fig12.py)
   set_tests_properties(python.example_fig12 PROPERTIES LABELS python ENVIRONMENT "${python_env}"
                        PASS_REGULAR_EXPRESSION "model 3 +-0\\.3502 g at 0\\.04 s")
+  # Every shell and Python example of README.md and docs/*.md, run from a scratch copy of the
+  # repository root and checked against the output and numbers its page quotes (the marker
+  # convention: tests/docs/run_doc_examples.py). `ctest -L docs` selects them.
+  if(TARGET gustload_cli)
+    add_test(NAME docs.examples
+             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/docs/run_doc_examples.py
+                     --source-dir ${PROJECT_SOURCE_DIR} --gustload $<TARGET_FILE:gustload_cli>
+                     --python-path ${PROJECT_BINARY_DIR}/python --jobs 2)
+    set_tests_properties(docs.examples PROPERTIES LABELS "docs;cli;python" TIMEOUT 900)
+  endif()
+  add_test(NAME docs.harness COMMAND ${Python_EXECUTABLE} -m unittest -v test_run_doc_examples
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/docs)
+  set_tests_properties(docs.harness PROPERTIES LABELS "docs;unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
   # The typed usage test runs as a script too (test_stubs.py type-checks it).
   add_test(NAME python.typed_usage COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/typed_usage.py)
   set_tests_properties(python.typed_usage PROPERTIES LABELS python ENVIRONMENT "${python_env}"
