@@ -63,10 +63,11 @@ Command register_report_command(CLI::App& app, Context& ctx) {
                                      "browser (works offline)",
                                      charts, rs.study.series.size(), rs.study.t_s.size()),
                          input_files({WindSpec::parse(o->study.wind)}, {o->flight.flight}));
-            if (ctx.json()) {
+            // JSON: the summary on stdout; with --out - stdout is the page and holds nothing
+            // else (a summary after it would make it neither HTML nor JSON).
+            if (ctx.json() && o->out != "-") {
               const std::string where =
-                  o->out == "-" ? "-"
-                                : std::filesystem::absolute(o->out).lexically_normal().string();
+                  std::filesystem::absolute(o->out).lexically_normal().string();
               write_stdout(to_json(rs, where) + "\n");
             }
           }};

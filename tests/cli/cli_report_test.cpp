@@ -52,6 +52,17 @@ TEST(CliReport, WritesToStdoutWithOutDash) {
   EXPECT_EQ(embedded_report_data(r.out)["series"].size(), 5u);
 }
 
+// With --out - stdout is the page alone, --format json or not: a JSON summary after it (as once
+// printed) made stdout neither HTML nor JSON (issue 25).
+TEST(CliReport, WritesOnlyThePageToStdoutWithOutDashAndJsonFormat) {
+  const auto r = run_cli("report " + kFig12Args + " --out - --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, run_cli("report " + kFig12Args + " --out -").out);
+  const std::string end = "</html>\n";
+  ASSERT_GE(r.out.size(), end.size());
+  EXPECT_EQ(r.out.substr(r.out.size() - end.size()), end);
+}
+
 TEST(CliReport, BadInputsSayWhatIsWrong) {
   auto r = run_cli("report " + kFig12Args + " --channel cg=nz --out " + temp_path("x.html"));
   EXPECT_EQ(r.exit_code, 1);

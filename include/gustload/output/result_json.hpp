@@ -161,8 +161,8 @@ std::string to_json(const ReportStudy& study, const std::vector<WrittenFigure>& 
 /// plot --cabin: figures, one: station ("cabin"), from_ft, to_ft (of the grid), out, traces.
 std::string to_json(const CabinGrid& grid, const WrittenFigure& figure, int indent = -1);
 
-/// report: out (the page's path, "-" for stdout), plots (report_chart_count), series (load
-/// series of the study), samples.
+/// report: out (the page's absolute path; with --out - nothing is printed), plots
+/// (report_chart_count), series (load series of the study), samples.
 std::string to_json(const ReportStudy& study, const std::string& page_path, int indent = -1);
 
 }  // namespace gustload
