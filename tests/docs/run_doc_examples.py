@@ -34,6 +34,7 @@ import argparse
 import concurrent.futures
 import os
 import re
+import resource
 import shutil
 import signal
 import subprocess
@@ -334,7 +335,9 @@ def main():
     for block, message in failures:
         print(f"FAIL {block.where()} (```{block.language}): {message}")
     slowest = sorted(timings, key=lambda t: -t[0])[:3]
-    print(f"{len(timings)} blocks run in {time.monotonic() - start:.1f} s wall; slowest: "
+    cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
+    print(f"{len(timings)} blocks run in {time.monotonic() - start:.1f} s wall, "
+          f"{cpu.ru_utime + cpu.ru_stime:.1f} s CPU; slowest: "
           + ", ".join(f"{b.where()} {s:.1f} s" for s, b in slowest))
     checks = sum(bool(b.output) + len(b.expects) for b in every)
     print(f"{len(failures)} failed; {checks} output blocks and quotes checked")
