@@ -8,7 +8,8 @@ fenced ```sh, ```bash, ```console or ```python block is one marker,
     <!-- example: run, expect: output -->    ... and print what the untagged ``` block after it shows
     <!-- example: shown: <reason> -->        not run, for the reason given
 
-A block without a marker fails, so every new example has to choose. Further options of `run`,
+A block without a marker fails, so every new example has to choose. A ```console block runs its
+`$ ` lines. Further options of `run`,
 comma-separated: `timeout: S` (seconds, default 60), `continues` (a Python block run as one script
 after the page's Python block before it, and what that one continued: for examples that build on
 the previous one). Numbers a page quotes in its prose are tied to the example above them by a line
@@ -47,7 +48,6 @@ MARKER = re.compile(r"^<!--\s*example:\s*(.*?)\s*-->\s*$")
 EXPECT = re.compile(r"^<!--\s*expect:\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^\s*```\s*([A-Za-z0-9_+-]*)\s*$")
 NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
-NUMBER_RE = re.compile(NUMBER)
 DEFAULT_TIMEOUT_S = 60
 
 
@@ -103,6 +103,10 @@ def parse_page(root, page):
     blocks, errors = [], []
     last_run = None
     i = 0
+    def opens_example(k):
+        fence = FENCE.match(lines[k]) if k < len(lines) else None
+        return fence is not None and fence.group(1) in EXAMPLE_LANGUAGES
+
     while i < len(lines):
         fence = FENCE.match(lines[i])
         expect = EXPECT.match(lines[i])
@@ -111,8 +115,7 @@ def parse_page(root, page):
                 errors.append(f"{page}:{i + 1}: <!-- expect: --> with no runnable example above it")
             else:
                 last_run.expects.append((i + 1, expect.group(1)))
-        elif MARKER.match(lines[i]) and not (i + 1 < len(lines) and FENCE.match(lines[i + 1])
-                                             and FENCE.match(lines[i + 1]).group(1) in EXAMPLE_LANGUAGES):
+        elif MARKER.match(lines[i]) and not opens_example(i + 1):
             errors.append(f"{page}:{i + 1}: an example marker not followed by a "
                           "```sh/```bash/```console/```python block")
         if not fence:
@@ -244,7 +247,7 @@ def run_page(page, blocks, source_dir, gustload, python_path):
                 path = os.path.join(scratch, name + ".py")
                 command = [sys.executable, path]
             else:
-                code = block.code
+                code = shell_commands(block)
                 path = os.path.join(scratch, name + ".sh")
                 command = ["bash", "-euo", "pipefail", path]
             with open(path, "w", encoding="utf-8") as f:
@@ -284,6 +287,19 @@ def run_page(page, blocks, source_dir, gustload, python_path):
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     return failures, timings
+
+
+def shell_commands(block):
+    """The script of a shell block: a ```console block's commands are its `$ ` lines (and their
+    continuation lines), the rest being output shown to the reader."""
+    if block.language != "console":
+        return block.code
+    commands, continued = [], False
+    for line in block.code.split("\n"):
+        if continued or line.startswith("$ "):
+            commands.append(line if continued else line[2:])
+            continued = line.endswith("\\")
+    return "\n".join(commands) + "\n"
 
 
 def tail(text, lines=15):

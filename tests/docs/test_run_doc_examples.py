@@ -96,6 +96,21 @@ class Markers(unittest.TestCase):
         self.assertIn("p.md:1: an example marker not followed by", errors[0])
 
 
+    def test_a_console_block_runs_its_prompt_lines(self):
+        blocks, errors = page("""\
+            <!-- example: run -->
+            ```console
+            $ gustload wind step:1@0 \\
+                --duration 1
+            t [s],wg [ft/s]
+            $ echo done
+            ```
+            """)
+        self.assertEqual(errors, [])
+        self.assertEqual(h.shell_commands(blocks[0]),
+                         "gustload wind step:1@0 \\\n    --duration 1\necho done\n")
+
+
 class OutputBlocks(unittest.TestCase):
     def test_a_number_is_what_the_printed_one_rounds_to(self):
         self.assertIsNone(h.compare_output("best L = 21.39 1/s\n", "best L = 21.39 1/s\n"))
