@@ -3,6 +3,7 @@
 // the summaries, the canonical command line in the report's header, and the error messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -57,10 +58,11 @@ TEST(CliReport, WritesToStdoutWithOutDash) {
 TEST(CliReport, WritesOnlyThePageToStdoutWithOutDashAndJsonFormat) {
   const auto r = run_cli("report " + kFig12Args + " --out - --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, run_cli("report " + kFig12Args + " --out -").out);
   const std::string end = "</html>\n";
   ASSERT_GE(r.out.size(), end.size());
-  EXPECT_EQ(r.out.substr(r.out.size() - end.size()), end);
+  const std::string tail = r.out.substr(r.out.size() - std::min<std::size_t>(r.out.size(), 80));
+  EXPECT_EQ(tail.substr(tail.size() - end.size()), end) << tail;
+  EXPECT_TRUE(r.out == run_cli("report " + kFig12Args + " --out -").out) << tail;
 }
 
 TEST(CliReport, BadInputsSayWhatIsWrong) {

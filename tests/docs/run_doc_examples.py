@@ -47,7 +47,8 @@ EXAMPLE_LANGUAGES = {"sh", "bash", "console", "python"}
 MARKER = re.compile(r"^<!--\s*example:\s*(.*?)\s*-->\s*$")
 EXPECT = re.compile(r"^<!--\s*expect:\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^\s*```\s*([A-Za-z0-9_+-]*)\s*$")
-NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
+UNSIGNED = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"
+NUMBER = r"[-+]?" + UNSIGNED
 DEFAULT_TIMEOUT_S = 60
 
 
@@ -144,22 +145,24 @@ def parse_page(root, page):
     return blocks, errors
 
 
-def _pattern(text, spaces=r"\s+"):
-    """A regex for a line or phrase of expected text, and the numbers in it (value, unit of the
-    last digit). `...` is any text; whitespace runs match any whitespace run."""
+def _pattern(text, spaces):
+    """A regex for a stretch of expected text without `...`, and the numbers in it (value, unit of
+    the last digit). Whitespace runs match `spaces`; a number is matched whole (not inside a
+    longer one), whatever its digits."""
     parts, numbers, pos = [], [], 0
-    for m in re.finditer(r"\.\.\.|" + NUMBER + r"|\s+", text):
+    for m in re.finditer(NUMBER + r"|\s+", text):
         parts.append(re.escape(text[pos:m.start()]))
         token = m.group(0)
-        if token == "...":
-            parts.append(".*?")
-        elif token.isspace():
+        if token.isspace():
             parts.append(spaces)
         else:
             mantissa, _, exponent = token.lower().partition("e")
             decimals = len(mantissa.partition(".")[2])
             numbers.append((float(token), 10.0 ** (int(exponent or 0) - decimals)))
-            parts.append("(" + NUMBER + ")")
+            # A signed number may follow a digit (R191-06); an unsigned one may not.
+            before = "" if token[0] in "+-" else r"(?<![\d.])"
+            parts.append(before + "(" + (r"[-+]" + UNSIGNED if before == "" else NUMBER)
+                         + r")(?![\d])")
         pos = m.end()
     parts.append(re.escape(text[pos:]))
     return "".join(parts), numbers
@@ -170,17 +173,30 @@ def _numbers_agree(match, numbers):
                for k, (value, unit) in enumerate(numbers))
 
 
+def _reads_as(text, line, whole_line, spaces):
+    """True when `line` reads as `text` (numbers rounding to the ones shown), `...` being any
+    text: its pieces are found in order, each at the first place where its numbers agree."""
+    pieces = [p.strip() if whole_line else p for p in text.split("...")]
+    pos = 0
+    for k, piece in enumerate(pieces):
+        regex, numbers = _pattern(piece.strip(), spaces)
+        if whole_line and k == 0:
+            regex = r"\A" + regex
+        if whole_line and k == len(pieces) - 1:
+            regex += r"\Z"
+        compiled = re.compile(regex)
+        m = compiled.search(line, pos)
+        while m and not _numbers_agree(m, numbers):
+            m = compiled.search(line, m.start() + 1)
+        if not m:
+            return False
+        pos = m.end()
+    return True
+
+
 def find_phrase(text, output):
-    """True when some stretch of `output` reads as `text`, numbers within their last digit."""
-    regex, numbers = _pattern(text.strip(), spaces=r"\s*")
-    # Numbers are matched whole: not inside a longer number.
-    compiled = re.compile(r"(?<![\d.])" + regex + r"(?![\d])" if numbers else regex)
-    m = compiled.search(output)
-    while m:
-        if _numbers_agree(m, numbers):
-            return True
-        m = compiled.search(output, m.start() + 1)
-    return False
+    """True when a line of `output` holds a stretch that reads as `text` (spaces optional)."""
+    return any(_reads_as(text.strip(), line, False, r"\s*") for line in output.split("\n"))
 
 
 def compare_output(expected, actual):
@@ -189,9 +205,7 @@ def compare_output(expected, actual):
     have = [line.rstrip() for line in actual.rstrip("\n").split("\n")]
 
     def line_matches(w, h):
-        regex, numbers = _pattern(w.strip())
-        m = re.fullmatch(regex, h.strip())
-        return m is not None and _numbers_agree(m, numbers)
+        return _reads_as(w.strip(), h.strip(), True, r"\s+")
 
     def match(i, j):
         if i == len(want):

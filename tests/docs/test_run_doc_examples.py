@@ -144,6 +144,13 @@ class Quotes(unittest.TestCase):
                       "L = 21.39 1/s", "sigma = 0.0205 g", '"curve": [[0.01, 0.05712]'):
             self.assertTrue(h.find_phrase(quote, self.printed), quote)
 
+    def test_an_ellipsis_skips_to_the_number_that_agrees(self):
+        row = "       5       -       fwd   422.75     61.9970    0.71020    0.71020   -0.54076\n"
+        self.assertTrue(h.find_phrase("5 - fwd 422.8 ... 0.71020", row))
+        self.assertTrue(h.find_phrase("fwd 422.75 ... -0.54076", row))
+        self.assertFalse(h.find_phrase("5 - fwd 422.8 ... 0.71030", row))
+        self.assertFalse(h.find_phrase("-0.54076 ... 0.71020", row))  # in order
+
     def test_a_drifted_or_partial_number_is_not_found(self):
         for quote in ('"lag_per_s": 19.39', "L = 19.39 1/s", "sigma = 0.02577 g",
                       '"evaluations": 9', "L = 1.39 1/s"):
