@@ -4,26 +4,27 @@
 The convention (docs/architecture.md, "Documentation examples"): the line right before every
 fenced ```sh, ```bash, ```console or ```python block is one marker,
 
-    <!-- example: run -->                    run it; it must exit 0
-    <!-- example: run, expect: output -->    ... and print what the untagged ``` block after it shows
-    <!-- example: shown: <reason> -->        not run, for the reason given
+    <!-- example: run -->                  run it; it must exit 0
+    <!-- example: run, expect: output -->  ... and print what the untagged ``` block after it shows
+    <!-- example: shown: <reason> -->      not run, for the reason given
 
 A block without a marker fails, so every new example has to choose. A ```console block runs its
-`$ ` lines. Further options of `run`,
-comma-separated: `timeout: S` (seconds, default 60), `continues` (a Python block run as one script
-after the page's Python block before it, and what that one continued: for examples that build on
-the previous one). Numbers a page quotes in its prose are tied to the example above them by a line
+`$ ` lines. Further options of `run`, comma-separated: `timeout: S` (seconds, default 60),
+`continues` (a Python block run as one script after the page's Python block before it, and what
+that one continued: for examples that build on the previous one). Numbers a page quotes in its
+prose are tied to the example above them by a line
 
     <!-- expect: L = 21.39 1/s -->
 
-anywhere after the example (and before the next runnable one): some stretch of the example's
-output must read like the text (spaces optional, so `"evaluations": 90` matches compact JSON),
-each number in it what the printed one rounds to at the digits quoted (half a unit in the last
-digit; an integer exactly), whatever the digits printed.
+anywhere after the example (and before the next runnable one): a line of the example's output
+must hold a stretch that reads like the text (spaces optional, so `"evaluations": 90` matches
+compact JSON; `...` any text), each number in it what the printed one rounds to at the digits
+quoted (half a unit in the last digit; an integer exactly), whatever the digits printed.
 
-Comparing an output block with what the example printed (stdout, then stderr): line by line, whitespace runs equal, numbers as for quotes
-(0.23 matches 0.2310; 0.2310 does not match 0.2311, nor 19.39 21.39), other text exact; `...`
-matches any text within a line, and a line holding only `...` any number of lines.
+An output block is compared with what the example printed (stdout, then stderr) line by line:
+whitespace runs equal, numbers as for quotes (0.23 matches 0.2310; 0.2310 does not match 0.2311,
+nor 19.39 21.39), other text exact; `...` matches any text within a line, and a line holding only
+`...` any number of lines.
 
 Each page runs in its own scratch folder that looks like the repository root: a copy of examples/
 (so examples can write there without touching the source tree), build/bin and build/python linked
@@ -276,7 +277,8 @@ def run_page(page, blocks, source_dir, gustload, python_path):
             except subprocess.TimeoutExpired:
                 os.killpg(child.pid, signal.SIGKILL)
                 stdout, stderr = child.communicate()
-                failures.append((block, f"did not finish in {block.timeout_s:g} s\n" + tail(stderr)))
+                failures.append((block, f"did not finish in {block.timeout_s:g} s\n"
+                                 + tail(stderr)))
                 continue
             finally:
                 timings.append((time.monotonic() - start, block))
@@ -284,11 +286,10 @@ def run_page(page, blocks, source_dir, gustload, python_path):
                     os.killpg(child.pid, signal.SIGKILL)
                 except ProcessLookupError:
                     pass
-            done = subprocess.CompletedProcess(command, child.returncode, stdout, stderr)
-            if done.returncode != 0:
-                failures.append((block, f"exit status {done.returncode}\n" + tail(done.stderr)))
+            if child.returncode != 0:
+                failures.append((block, f"exit status {child.returncode}\n" + tail(stderr)))
                 continue
-            printed = done.stdout + done.stderr
+            printed = stdout + stderr
             if block.output is not None:
                 diff = compare_output(block.output[1], printed)
                 if diff:
