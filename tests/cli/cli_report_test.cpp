@@ -3,6 +3,7 @@
 // the summaries, the canonical command line in the report's header, and the error messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,18 @@ TEST(CliReport, WritesToStdoutWithOutDash) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(embedded_report_data(r.out)["series"].size(), 5u);
+}
+
+// With --out - stdout is the page alone, --format json or not: a JSON summary after it (as once
+// printed) made stdout neither HTML nor JSON (issue 25).
+TEST(CliReport, WritesOnlyThePageToStdoutWithOutDashAndJsonFormat) {
+  const auto r = run_cli("report " + kFig12Args + " --out - --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string end = "</html>\n";
+  ASSERT_GE(r.out.size(), end.size());
+  const std::string tail = r.out.substr(r.out.size() - std::min<std::size_t>(r.out.size(), 80));
+  EXPECT_EQ(tail.substr(tail.size() - end.size()), end) << tail;
+  EXPECT_TRUE(r.out == run_cli("report " + kFig12Args + " --out -").out) << tail;
 }
 
 TEST(CliReport, BadInputsSayWhatIsWrong) {
