@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "gustload/analysis/hazard_map_file.hpp"
 #include "gustload/output/report.hpp"
 #include "gustload/output/result_json.hpp"
 #include "report_common.hpp"
@@ -18,7 +19,19 @@ struct ReportOptions {
   FlightOptions flight;
   CabinOptions cabin;
   std::string out = "report.html";
+  std::string scan, scan_variable = "sigma_w", scan_thresholds;  // the scan section
 };
+
+// The command line shown in the report: the study's, and the scan's options.
+std::string scan_arguments(const ReportOptions& o) {
+  if (o.scan.empty()) return "";
+  std::string out = " --scan " + shell_word(o.scan);
+  if (o.scan_variable != ReportOptions{}.scan_variable) {
+    out += " --scan-variable " + shell_word(o.scan_variable);
+  }
+  if (!o.scan_thresholds.empty()) out += " --scan-thresholds " + shell_word(o.scan_thresholds);
+  return out;
+}
 
 // The study of the report, refused (unless --force) when its page would pass kPageLimitBytes: the
 // page holds every sample of t, w_g and each series and flight channel. Checked before the study
@@ -50,26 +63,51 @@ Command register_report_command(CLI::App& app, Context& ctx) {
       ->capture_default_str();
   add_flight_options(*cmd, o->flight, false);
   add_cabin_options(*cmd, o->cabin);
-  return {cmd, [o, &ctx, cmd]() {
-            const bool dt_given = cmd->count("--dt") > 0;
-            const bool stations_given = cmd->count("--station") > 0;
-            const ReportStudy rs = page_limited_study(ctx, *o, dt_given, stations_given);
-            const std::string html =
-                report_html(rs, report_command_line(ctx, o->study, o->flight, dt_given,
-                                                    stations_given, o->out, o->cabin));
-            const std::size_t charts = report_chart_count(rs);
-            write_result(ctx, o->out, html,
-                         fmt::format("{} charts, {} load series of {} samples; open it in a "
-                                     "browser (works offline)",
-                                     charts, rs.study.series.size(), rs.study.t_s.size()),
-                         input_files({WindSpec::parse(o->study.wind)}, {o->flight.flight}));
-            if (ctx.json()) {
-              const std::string where =
-                  o->out == "-" ? "-"
-                                : std::filesystem::absolute(o->out).lexically_normal().string();
-              write_stdout(to_json(rs, where) + "\n");
-            }
-          }};
+  cmd->add_option("--scan", o->scan,
+                  "add the hazard map of a radar turbulence field (as hazard-map --field: "
+                  "NetCDF or CSV) at the report's condition, models and stations")
+      ->check(non_empty_path_check());
+  cmd->add_option("--scan-variable", o->scan_variable,
+                  "the scan's sigma_w variable (NetCDF) or column (CSV)")
+      ->capture_default_str();
+  cmd->add_option("--scan-thresholds", o->scan_thresholds,
+                  "severity classes of the scan's cells, NAME=G,... (as hazard-map --thresholds)");
+  return {
+      cmd, [o, &ctx, cmd]() {
+        const bool dt_given = cmd->count("--dt") > 0;
+        const bool stations_given = cmd->count("--station") > 0;
+        if (o->scan.empty() && cmd->count("--scan-variable") + cmd->count("--scan-thresholds")) {
+          throw InputError("--scan-variable and --scan-thresholds need --scan FILE");
+        }
+        // The scan read first: a bad file fails before the study runs.
+        std::optional<TurbulenceField> field;
+        if (!o->scan.empty()) {
+          field = for_option("--scan",
+                             [&] { return read_turbulence_field(o->scan, o->scan_variable); });
+        }
+        std::optional<SeverityThresholds> thresholds;
+        if (!o->scan_thresholds.empty()) {
+          thresholds = for_option("--scan-thresholds",
+                                  [&] { return SeverityThresholds::parse(o->scan_thresholds); });
+        }
+        ReportStudy rs = page_limited_study(ctx, *o, dt_given, stations_given);
+        if (field) rs.scan = report_scan(rs, std::move(*field), thresholds);
+        const std::string html =
+            report_html(rs, report_command_line(ctx, o->study, o->flight, dt_given, stations_given,
+                                                o->out, o->cabin) +
+                                scan_arguments(*o));
+        const std::size_t charts = report_chart_count(rs);
+        write_result(ctx, o->out, html,
+                     fmt::format("{} charts, {} load series of {} samples; open it in a "
+                                 "browser (works offline)",
+                                 charts, rs.study.series.size(), rs.study.t_s.size()),
+                     input_files({WindSpec::parse(o->study.wind)}, {o->flight.flight, o->scan}));
+        if (ctx.json()) {
+          const std::string where =
+              o->out == "-" ? "-" : std::filesystem::absolute(o->out).lexically_normal().string();
+          write_stdout(to_json(rs, where) + "\n");
+        }
+      }};
 }
 
 }  // namespace gustload::cli

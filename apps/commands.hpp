@@ -21,6 +21,7 @@ Command register_plot_command(CLI::App& app, Context& ctx);
 Command register_derive_wind_command(CLI::App& app, Context& ctx);
 Command register_cabin_command(CLI::App& app, Context& ctx);
 Command register_hazard_command(CLI::App& app, Context& ctx);
+Command register_hazard_map_command(CLI::App& app, Context& ctx);
 Command register_edr_command(CLI::App& app, Context& ctx);
 Command register_tuned_gust_command(CLI::App& app, Context& ctx);
 Command register_turbulence_loads_command(CLI::App& app, Context& ctx);

@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
       gustload::cli::register_derive_wind_command(app, ctx),
       gustload::cli::register_cabin_command(app, ctx),
       gustload::cli::register_hazard_command(app, ctx),
+      gustload::cli::register_hazard_map_command(app, ctx),
       gustload::cli::register_edr_command(app, ctx),
       gustload::cli::register_tuned_gust_command(app, ctx),
       gustload::cli::register_turbulence_loads_command(app, ctx),

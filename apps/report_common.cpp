@@ -9,17 +9,6 @@
 namespace gustload::cli {
 namespace {
 
-// A word quoted for a POSIX shell only when it needs it.
-std::string shell_word(const std::string& word) {
-  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                              "0123456789_-+=.,:@/%") == std::string::npos) {
-    return word;
-  }
-  std::string out = "'";
-  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // The options as a canonical argument list ("--condition R191-06 --model 1 ..."), shell-quoted.
 std::string study_arguments(const StudyOptions& o, const FlightOptions& f, bool dt_given,
                             bool stations_given, const CabinOptions& cabin) {
@@ -55,6 +44,16 @@ std::string study_arguments(const StudyOptions& o, const FlightOptions& f, bool 
 }
 
 }  // namespace
+
+std::string shell_word(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-+=.,:@/%") == std::string::npos) {
+    return word;
+  }
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
 
 ReportStudy report_study(const Context& ctx, const StudyOptions& study, const FlightOptions& flight,
                          bool dt_given, bool stations_given, const CabinOptions& cabin,

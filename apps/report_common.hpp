@@ -30,6 +30,9 @@ std::string report_command_line(const Context& ctx, const StudyOptions& study,
                                 const FlightOptions& flight, bool dt_given, bool stations_given,
                                 const std::string& out, const CabinOptions& cabin = {});
 
+/// A word quoted for a POSIX shell only when it needs it (the command lines a report shows).
+std::string shell_word(const std::string& word);
+
 /// The HTML report of `computed` (a study without flight data): what `gustload report <study
 /// options> --out out_path` writes. Used by `gustload step-study`, which shows the same study in
 /// its summary (so it runs once).

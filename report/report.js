@@ -347,6 +347,7 @@
       parameters: document.getElementById('parameter-tables'),
       validation: document.getElementById('validation-tables'),
       cabin: document.getElementById('cabin-tables'),
+      scan: document.getElementById('scan-tables'),
     };
     for (const table of data.tables) buildTable(targets[table.section] || targets.parameters, table);
     if (!data.tables.some((t) => t.section === 'validation')) {
@@ -354,6 +355,19 @@
           'No flight data in this report: give --flight FILE --channel STATION=COLUMN (as for ' +
           '`gustload validate`) to overlay the records and compute the error table (Table 4).'));
     }
+  }
+
+  // The scan's hazard map (gustload report --scan FILE): its SVG as an image, shown only then.
+  function buildScanSection() {
+    if (!data.scan) return;
+    const section = document.getElementById('scan');
+    section.hidden = false;
+    const img = el('img', {
+      class: 'scan-map',
+      alt: 'hazard map of ' + data.scan.source,
+      src: 'data:image/svg+xml;charset=utf-8,' + encodeURIComponent(data.scan.svg),
+    });
+    document.getElementById('scan-figure').appendChild(img);
   }
 
   function buildHeader() {
@@ -366,6 +380,7 @@
         'Flight Data Validation", J. Aircraft 2006. Loads in g, positive down (the paper\'s sign).';
     const nav = document.getElementById('contents');
     for (const [id, label] of [['time-series', 'Time series'], ['cabin', 'Cabin envelope'],
+                               ...(data.scan ? [['scan', 'Hazard map']] : []),
                                ['validation', 'Validation'],
                                ['parameters', 'Parameters, poles and zeros'],
                                ['frequency-response', 'Frequency response']]) {
@@ -393,6 +408,7 @@
   buildTimeCharts();
   zoomToWindows();
   buildCabinChart();
+  buildScanSection();
   buildTables();
   buildFrequencyCharts();
   let resizeTimer = null;

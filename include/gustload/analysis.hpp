@@ -1,5 +1,6 @@
 // gustload/analysis: Analyses: validation and lag fit, certification gust loads, cabin envelope,
-// hazard, EDR, wind derivation, batch runs over files. Uses every layer below it.
+// hazard, hazard maps of radar turbulence fields, EDR, wind derivation, batch runs over files.
+// Uses every layer below it.
 #pragma once
 
 #include "gustload/analysis/batch_files.hpp"
@@ -8,4 +9,6 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/hazard_map.hpp"
+#include "gustload/analysis/hazard_map_file.hpp"
 #include "gustload/analysis/validation.hpp"

@@ -23,7 +23,7 @@ from . import results  # noqa: F401
 from .results import (BatchFilesResult, BatchRecord, BatchStatistics,  # noqa: F401
                       CabinEnvelope, CabinEnvelopeResult, CabinHazardResult, CabinSpan,
                       DerivedWind, EdrEstimate, ErrorMetrics, FlightTrace, HazardResult,
-                      HazardRow, PrattWalkerLoad, ReportStudy, StudyBlock, StudyResult,
-                      TunedGustCurve,
+                      HazardMapResult, HazardMapZone, HazardRow, PrattWalkerLoad, ReportStudy,
+                      ScanAxis, StudyBlock, StudyResult, TunedGustCurve,
                       TunedGustResult, TunedGustRow, TurbulenceLoadsResult, TurbulenceLoadsRow,
                       ValidationRow)

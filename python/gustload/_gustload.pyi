@@ -9,7 +9,8 @@ import numpy as np
 import numpy.typing as npt
 
 from .results import (BatchFilesResult, BatchStatistics, CabinEnvelope, CabinEnvelopeResult,
-                      CabinHazardResult, DerivedWind, EdrEstimate, ErrorMetrics, HazardResult,
+                      CabinHazardResult, DerivedWind, EdrEstimate, ErrorMetrics,
+                      HazardMapResult, HazardResult,
                       HazardRow, ReportStudy, StudyBlock, StudyResult, TunedGustResult,
                       TurbulenceLoadsResult, ValidationRow)
 
@@ -76,6 +77,8 @@ class Quantity:
     alleviation_factor: ClassVar[Quantity]
     operating_altitude: ClassVar[Quantity]
     angular_frequency: ClassVar[Quantity]
+    radar_range: ClassVar[Quantity]
+    scan_angle: ClassVar[Quantity]
     def __init__(self, value: int) -> None: ...
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
@@ -983,3 +986,10 @@ def turbulence_loads(aircraft: Aircraft, *, condition: str = ..., models: Sequen
                      stations: _StationsArg = ..., speed: str = ..., fg: Optional[float] = ...,
                      scale_ft: float = ..., max_frequency_hz: Optional[float] = ...,
                      dt_s: Optional[float] = ...) -> TurbulenceLoadsResult: ...
+def hazard_map(aircraft: Aircraft, *, field: Optional[str] = ..., variable: str = ...,
+               range_ft: Optional[npt.ArrayLike] = ..., azimuth_deg: Optional[npt.ArrayLike] = ...,
+               sigma_w_ftps: Optional[npt.ArrayLike] = ..., condition: str = ...,
+               models: Sequence[ModelSpec], stations: _StationsArg = ...,
+               from_ft: Optional[float] = ..., to_ft: Optional[float] = ..., step_ft: float = ...,
+               scale_ft: float = ..., max_frequency_hz: Optional[float] = ...,
+               thresholds: Optional[str] = ...) -> HazardMapResult: ...

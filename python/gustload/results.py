@@ -349,6 +349,60 @@ class TurbulenceLoadsResult(Result):
     notes: List[str]
 
 
+# ---- hazard map -------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class ScanAxis(Result):
+    """hazard_map: one dimension of the scan grid, its coordinates as the file gives them."""
+
+    role: str                         # 'range', 'azimuth', 'elevation' or 'time'
+    name: str                         # the file's dimension or column name
+    units: str                        # as written
+    to_library: float                 # factor to ft (range), deg (angles) or s (time)
+    values: Array                     # in `units`
+
+
+@dataclass(frozen=True, eq=False)
+class HazardMapZone(Result):
+    """hazard_map: the map of one (model, station): sigma_dn = A-bar sigma_w, shaped as the grid."""
+
+    _none_for_nan = True
+    model: int
+    lag_per_s: Optional[float]
+    station_ft: float
+    station: str
+    a_bar_g_per_ftps: float
+    sigma_dn_g: Array                 # grid-shaped, g, NaN: missing cell
+    spec: ModelSpec = _extra()
+    kussner_terms: Optional[int] = _omit_none()
+    dof: Optional[str] = _omit_none()
+
+
+@dataclass(frozen=True, eq=False)
+class HazardMapResult(Result):
+    """hazard_map: the rms cabin load per cell of a radar turbulence field
+    (`gustload hazard-map`). Grid arrays are shaped as the axes (the last fastest)."""
+
+    source: str
+    variable: str
+    sigma_w_units: str
+    factors: TurbulenceLoadsResult    # the A-bar table, once per model and station
+    axes: List[ScanAxis]
+    zones: List[HazardMapZone]        # every row of factors; along a cabin each model's worst
+    worst_row: int                    # index into factors.rows of the largest A-bar
+    worst_a_bar_g_per_ftps: float
+    cells: int
+    missing_cells: int
+    sigma_w_ftps: Array               # grid-shaped, ft/s TAS, NaN: missing
+    worst_sigma_dn_g: Array           # grid-shaped, g, the worst zone's
+    class_names: List[str]            # 'none', then the thresholds' (empty without)
+    class_thresholds_g: Array
+    class_counts: Array               # int64, present cells per class
+    class_index: Array                # int8, grid-shaped, -1: missing (empty without thresholds)
+    worst_cell: Optional[int]         # flat index of the largest sigma_w
+
+
 # ---- cabin envelope ---------------------------------------------------------------------------
 
 _ENVELOPE_COLUMNS = ("station_ft", "dn_max_g", "t_max_s", "dn_min_g", "t_min_s", "rms_g",

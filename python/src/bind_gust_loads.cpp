@@ -83,6 +83,8 @@ py::object tuned_gust_result(const TunedGustResult& r) {
   return make_result("TunedGustResult", d);
 }
 
+}  // namespace
+
 py::object turbulence_loads_result(const TurbulenceLoadsResult& r) {
   py::list rows;
   for (const TurbulenceLoadsRow& row : r.rows) {
@@ -106,7 +108,6 @@ py::object turbulence_loads_result(const TurbulenceLoadsResult& r) {
   return make_result("TurbulenceLoadsResult", d);
 }
 
-}  // namespace
 void bind_gust_loads(py::module_& m) {
   m.def(
       "tuned_gust",

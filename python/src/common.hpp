@@ -30,6 +30,7 @@
 
 namespace gustload {
 struct StudyResult;
+struct TurbulenceLoadsResult;
 struct StudyRequest;
 struct ModelSpec;
 struct ValidationRow;
@@ -180,5 +181,10 @@ void bind_hazard(py::module_& m);
 void bind_edr(py::module_& m);
 void bind_derive_wind(py::module_& m);
 void bind_gust_loads(py::module_& m);
+void bind_hazard_map(py::module_& m);
+
+/// results.TurbulenceLoadsResult of the library's (bind_gust_loads.cpp; also the factors of a
+/// hazard map, bind_hazard_map.cpp).
+py::object turbulence_loads_result(const TurbulenceLoadsResult& r);
 
 }  // namespace gustload::python

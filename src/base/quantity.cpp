@@ -105,6 +105,10 @@ constexpr std::array kQuantities = {
     false, "CS-25.341 tabulates the gust velocities to 60,000 ft"},
   QuantityInfo{Quantity::angular_frequency, "angular frequency omega", "rad/s", 0, 1e12, false,
     "0 (steady) to far above any sampled motion (pi/h <= 3.2e5 rad/s); H(j omega) stays finite"},
+  QuantityInfo{Quantity::radar_range, "radar range", "ft", 0, 1e7, false,
+    "airborne weather radars see 300 nmi (1.8e6 ft) at most; a larger value is a unit error"},
+  QuantityInfo{Quantity::scan_angle, "scan angle", "deg", -360, 360, false,
+    "an azimuth or elevation is within one turn either way"},
 };
 // clang-format on
 

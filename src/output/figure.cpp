@@ -8,9 +8,11 @@
 #include <cmath>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 
 #include "gustload/base/errors.hpp"
 #include "gustload/base/text.hpp"
+#include "gustload/base/units.hpp"
 #include "gustload/io/output_file.hpp"
 #include "gustload/output/report.hpp"
 #include "output/gnuplot_process.hpp"
@@ -399,6 +401,178 @@ void write_xy_figure(const XYChart& chart, const std::string& path, const Figure
   OutputFile out(path, inputs);
   out.write(draw_xy_figure(chart, format, options));
   out.commit();
+}
+
+namespace {
+
+// The cell edges of a coordinate: midpoints between neighbours, the ends half a step out (a
+// single value: half its own size, or 0.5, either side); ranges never below 0.
+std::vector<double> cell_edges(const std::vector<double>& x, bool non_negative) {
+  std::vector<double> e(x.size() + 1);
+  for (std::size_t i = 1; i < x.size(); ++i) e[i] = 0.5 * (x[i - 1] + x[i]);
+  const double half_first = x.size() > 1 ? 0.5 * (x[1] - x[0]) : std::max(0.5, 0.5 * x[0]);
+  const double half_last = x.size() > 1 ? 0.5 * (x.back() - x[x.size() - 2]) : half_first;
+  e.front() = x.front() - half_first;
+  e.back() = x.back() + half_last;
+  if (non_negative) e.front() = std::max(0.0, e.front());
+  return e;
+}
+
+// How the rings are labelled: the range's own system (km for metric units; nmi, or ft below one
+// nautical mile, otherwise), as a factor from ft.
+struct RangeDisplay {
+  const char* unit;
+  double per_ft;
+};
+RangeDisplay range_display(const ScanAxis& range, double max_ft) {
+  const std::string u = ascii_lower(range.units);
+  if (u.find("nmi") == std::string::npos && !u.empty() && (u[0] == 'm' || u[0] == 'k')) {
+    return {"km", units::kMetersPerFoot / 1000};
+  }
+  const double ft_per_nmi = 1852 / units::kMetersPerFoot;
+  if (max_ft >= ft_per_nmi) return {"nmi", 1 / ft_per_nmi};
+  return {"ft", 1.0};
+}
+
+// 1, 2 or 5 times a power of ten, the step giving about four rings up to `top`.
+double ring_step(double top) {
+  const double raw = top / 4;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
+}
+
+}  // namespace
+
+FigureSource hazard_map_figure_source(const TurbulenceField& field, const HazardMapResult& map,
+                                      FigureFormat format, const FigureOptions& o) {
+  check_figure_options(o);
+  GUSTLOAD_ASSERT(map.cells == field.cells(), "hazard map of another field");
+  const ScanAxis* range = field.axis(ScanAxisRole::range);
+  const ScanAxis* azimuth = field.axis(ScanAxisRole::azimuth);
+  GUSTLOAD_ASSERT(range && azimuth, "a checked field has range and azimuth");
+  const std::size_t nr = range->values.size(), na = azimuth->values.size();
+  // The composite: per (range, azimuth) the largest load over the other axes (NaN: none present).
+  std::vector<double> shown(nr * na, std::numeric_limits<double>::quiet_NaN());
+  std::size_t range_pos = 0, azimuth_pos = 0;
+  for (std::size_t k = 0; k < field.axes.size(); ++k) {
+    if (&field.axes[k] == range) range_pos = k;
+    if (&field.axes[k] == azimuth) azimuth_pos = k;
+  }
+  std::vector<std::size_t> index(field.axes.size());
+  for (std::size_t c = 0; c < map.cells; ++c) {
+    std::size_t rest = c;
+    for (std::size_t k = field.axes.size(); k-- > 0;) {
+      index[k] = rest % field.axes[k].values.size();
+      rest /= field.axes[k].values.size();
+    }
+    const double v = map.worst_sigma_dn_g[c];
+    double& cell = shown[index[range_pos] * na + index[azimuth_pos]];
+    if (!std::isnan(v) && !(v <= cell)) cell = v;
+  }
+  std::vector<double> r_ft(nr), az_deg(na);
+  for (std::size_t i = 0; i < nr; ++i) r_ft[i] = range->values[i] * range->to_library;
+  for (std::size_t j = 0; j < na; ++j) az_deg[j] = azimuth->values[j] * azimuth->to_library;
+  const std::vector<double> re = cell_edges(r_ft, true), ae = cell_edges(az_deg, false);
+  const RangeDisplay display = range_display(*range, re.back());
+  FigureSource fig;
+  fig.station_label = "hazard map";
+  std::string& data = fig.data_csv;
+  data = fmt::format(
+      "# gustload hazard map: x (right), y (ahead) [{}], worst-zone sigma_dn [g]; one block "
+      "per run of present cells along a ray, then one per range ring\n",
+      display.unit);
+  // One block per run of present cells along a ray (azimuth): scans at the run's range edges,
+  // each with the value of the cell outward of it; pm3d's corners2color c1 colours the sector
+  // between two scans by the inner one's (the outer edge's value only closes the run).
+  double top_g = 0;
+  std::size_t blocks = 0;
+  for (std::size_t j = 0; j < na; ++j) {
+    const int segments = std::max(1, static_cast<int>(std::ceil((ae[j + 1] - ae[j]) / 6.0)));
+    for (std::size_t i = 0; i < nr; ++i) {
+      if (std::isnan(shown[i * na + j])) continue;  // missing: left blank
+      std::size_t end = i;
+      while (end + 1 < nr && !std::isnan(shown[(end + 1) * na + j])) ++end;
+      for (std::size_t k = i; k <= end + 1; ++k) {
+        const double v = shown[std::min(k, end) * na + j];
+        top_g = std::max(top_g, v);
+        const double rd = re[k] * display.per_ft;
+        for (int s = 0; s <= segments; ++s) {
+          const double a = (ae[j] + (ae[j + 1] - ae[j]) * s / segments) * units::kRadiansPerDegree;
+          data += fmt::format("{:.6g} {:.6g} {}\n", rd * std::sin(a), rd * std::cos(a), v);
+        }
+        data += "\n";
+      }
+      data += "\n";
+      ++blocks;
+      i = end;
+    }
+  }
+  if (blocks == 0) throw InputError("hazard map figure: every cell is missing");
+  const double top = re.back() * display.per_ft;
+  const double step = ring_step(top);
+  std::vector<double> rings;
+  for (int k = 1; k * step <= top * (1 + 1e-9); ++k) rings.push_back(k * step);
+  for (double R : rings) {
+    for (int t = 0; t <= 360; t += 3) {
+      const double a = t * units::kRadiansPerDegree;
+      data += fmt::format("{:.6g} {:.6g} 0\n", R * std::sin(a), R * std::cos(a));
+    }
+    data += "\n\n";  // a block of its own: splot would join the rings' points into a mesh
+  }
+  std::string& gp = fig.script_template;
+  gp = terminal_line(format, o.width_px, o.height_px);
+  gp += "set output '@OUTPUT@'\nset encoding utf8\n";
+  const TurbulenceLoadsRow& w = map.factors.rows[map.worst_row];
+  const std::string title =
+      o.title.empty()
+          ? fmt::format("rms load at the worst zone: {}, {}{}",
+                        paper_model_legend(w.spec, LegendText::unicode),
+                        station_legend(w.station_name, w.station_ft),
+                        field.axes.size() > 2 ? " (largest over elevation and time)" : "")
+          : o.title;
+  gp += fmt::format("set title {} noenhanced\n", gnuplot_string(title, "the figure title"));
+  gp += "set view map\nset size ratio -1\nunset key\nset pm3d map corners2color c1\n";
+  gp +=
+      "set palette defined (0 '#ffffcc', 0.25 '#fed976', 0.5 '#fd8d3c', 0.75 '#e31a1c', 1 "
+      "'#800026')\n";
+  gp += fmt::format("set cbrange [0:{}]\n", top_g > 0 ? top_g : 1.0);
+  gp += "set cblabel 'rms load {/Symbol s}_{/Symbol D}_n at the worst zone, g'\n";
+  for (std::size_t k = 0; k < map.class_thresholds_g.size(); ++k) {
+    if (map.class_thresholds_g[k] > top_g) continue;
+    gp += fmt::format(
+        "set cbtics add ({} {})\n",
+        gnuplot_string(fmt::format("{} {}", map.class_names[k + 1], map.class_thresholds_g[k]),
+                       "a class name"),
+        map.class_thresholds_g[k]);
+  }
+  gp += fmt::format("set xlabel 'right of track, {}'\nset ylabel 'ahead, {}'\n", display.unit,
+                    display.unit);
+  gp += fmt::format("set xrange [{}:{}]\nset yrange [{}:{}]\n", -top, top, -top, top);
+  gp += "set tics out nomirror\n";
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const double a = 45 * units::kRadiansPerDegree;
+    gp +=
+        fmt::format("set label {} '{:g} {}' at {},{},0 front font ',10' tc rgb '#333333'\n", k + 1,
+                    rings[k], display.unit, rings[k] * std::sin(a), rings[k] * std::cos(a));
+  }
+  gp += fmt::format(
+      "set label {} 'aircraft' at 0,0,0 point pt 9 ps 1.6 lc rgb '#000000' offset 0.8,-0.8 front "
+      "font ',10'\n",
+      rings.size() + 1);
+  gp += fmt::format(
+      "splot '@DATA@' index 0:{} using 1:2:3 with pm3d, '' index {}:{} using 1:2:3 with lines "
+      "lc rgb '#555555' lw 0.8 nocontour\n",
+      blocks - 1, blocks, blocks + rings.size() - 1);
+  return fig;
+}
+
+std::string draw_hazard_map_figure(const TurbulenceField& field, const HazardMapResult& map,
+                                   FigureFormat format, const FigureOptions& options) {
+  return detail::draw_with_gnuplot(hazard_map_figure_source(field, map, format, options), format,
+                                   find_gnuplot());
 }
 
 }  // namespace gustload

@@ -539,6 +539,57 @@ void add_cabin_table(json& tables, const ReportStudy& rs, const std::vector<Mode
       "piecewise linear in d: its largest value lies at an end of the cabin unless it is flat."));
 }
 
+// The scan section: the map's figure (SVG text, drawn as an image by report.js) and its tables.
+json scan_data(const ReportStudy& rs, json& tables) {
+  if (!rs.scan) return nullptr;
+  const TurbulenceField& f = rs.scan->field;
+  const HazardMapResult& m = rs.scan->map;
+  Rows zone_rows;
+  for (std::size_t z : m.zones) {
+    const TurbulenceLoadsRow& row = m.factors.rows[z];
+    zone_rows.push_back({paper_model_legend(row.spec, LegendText::unicode),
+                         station_legend(row.station_name, row.station_ft),
+                         num(row.a_bar_g_per_ftps), z == m.worst_row ? "worst zone" : ""});
+  }
+  tables.push_back(
+      table("scan", "A-bar per model and station (the map's factors)",
+            {"Model", "Station", "A-bar [g/(ft/s)]", ""}, {false, false, true, false}, zone_rows,
+            fmt::format("sigma_dn = A-bar sigma_w per cell; von Karman, L = {} ft, cut-off {}. "
+                        "docs/turbulence.md.",
+                        num(m.factors.scale_ft),
+                        m.factors.max_frequency_hz ? num(*m.factors.max_frequency_hz) + " Hz"
+                                                   : std::string("none"))));
+  Rows cells;
+  cells.push_back({"cells", std::to_string(m.cells)});
+  cells.push_back({"missing cells", std::to_string(m.missing_cells)});
+  for (std::size_t k = 0; k < m.class_names.size(); ++k) {
+    cells.push_back(
+        {fmt::format("class {}{}", m.class_names[k],
+                     k == 0 ? "" : fmt::format(" (from {} g)", num(m.class_thresholds_g[k - 1]))),
+         std::to_string(m.class_counts[k])});
+  }
+  if (m.worst_cell) {
+    const std::vector<double> at = cell_coordinates(f, *m.worst_cell);
+    std::string where;
+    for (std::size_t k = 0; k < f.axes.size(); ++k) {
+      const ScanAxisRole role = f.axes[k].role;
+      where += fmt::format("{}{} {} {}", where.empty() ? "" : ", ", scan_axis_role_name(role),
+                           num(at[k]),
+                           role == ScanAxisRole::range  ? "ft"
+                           : role == ScanAxisRole::time ? "s"
+                                                        : "deg");
+    }
+    cells.push_back({"worst cell", where});
+    cells.push_back({"its sigma_w [ft/s]", num(f.sigma_w_ftps[*m.worst_cell], 4)});
+    cells.push_back({"its worst sigma_dn [g]", num(m.worst_sigma_dn_g[*m.worst_cell], 4)});
+  }
+  tables.push_back(table("scan", "Cells of the scan", {"", "Value"}, {false, true}, cells));
+  return json{{"svg", rs.scan->figure_svg},
+              {"source", f.source},
+              {"variable", f.variable},
+              {"units", f.units}};
+}
+
 json report_data(const ReportStudy& rs, std::string_view command) {
   const std::vector<ModelSpec> specs = study_specs(rs);
   json data;
@@ -555,6 +606,7 @@ json report_data(const ReportStudy& rs, std::string_view command) {
   add_station_tables(tables, rs, specs, summaries);
   add_cabin_table(tables, rs, specs);
   add_certification_tables(tables, rs);
+  data["scan"] = scan_data(rs, tables);
   data["tables"] = tables;
   return data;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "gustload/base/errors.hpp"
+#include "gustload/output/figure.hpp"
 
 namespace gustload {
 namespace {
@@ -99,5 +100,30 @@ ReportStudy study_of(const Aircraft& aircraft, const StudyRequest& q,
 }
 
 }  // namespace
+
+ReportStudy::Scan report_scan(const ReportStudy& rs, TurbulenceField field,
+                              const std::optional<SeverityThresholds>& thresholds) {
+  GUSTLOAD_ASSERT(rs.aircraft && rs.condition, "report_scan: a computed ReportStudy");
+  HazardMapRequest request;
+  request.condition = rs.condition->name;
+  for (const ModelCoefficients& c : rs.study.coefficients) {
+    if (!c.spec.include_gravity) request.models.push_back(c.spec);
+  }
+  if (request.models.empty()) {
+    throw InputError(
+        "the scan's hazard map: every model of the report has the gravity term, for which A-bar "
+        "is not defined; add a model without --gravity");
+  }
+  request.stations.clear();
+  for (double d : rs.stations_ft) request.stations.push_back(shortest(d));
+  request.thresholds = thresholds;
+  ReportStudy::Scan scan{std::move(field), {}, {}};
+  scan.map = hazard_map(*rs.aircraft, scan.field, request);
+  FigureOptions figure;
+  figure.width_px = 640;
+  figure.height_px = 560;
+  scan.figure_svg = draw_hazard_map_figure(scan.field, scan.map, FigureFormat::svg, figure);
+  return scan;
+}
 
 }  // namespace gustload

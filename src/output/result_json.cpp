@@ -250,7 +250,8 @@ std::string to_json(const TunedGustResult& r, int indent) {
   return text(out, indent);
 }
 
-std::string to_json(const TurbulenceLoadsResult& r, int indent) {
+namespace {
+json turbulence_loads_json(const TurbulenceLoadsResult& r) {
   json out;
   out["aircraft"] = r.condition.point.aircraft_name;
   out["condition"] = r.condition.point.condition_name;
@@ -273,6 +274,72 @@ std::string to_json(const TurbulenceLoadsResult& r, int indent) {
     out["rows"].push_back(std::move(j));
   }
   out["notes"] = r.notes;
+  return out;
+}
+}  // namespace
+
+std::string to_json(const TurbulenceLoadsResult& r, int indent) {
+  return text(turbulence_loads_json(r), indent);
+}
+
+std::string to_json(const TurbulenceField& field, const HazardMapResult& r, int indent) {
+  json out;
+  out["source"] = field.source;
+  out["variable"] = field.variable;
+  out["sigma_w_units"] = field.units;
+  out["factors"] = turbulence_loads_json(r.factors);
+  out["axes"] = json::array();
+  for (const ScanAxis& a : field.axes) {
+    out["axes"].push_back({{"role", scan_axis_role_name(a.role)},
+                           {"name", a.name},
+                           {"units", a.units},
+                           {"to_library", a.to_library},
+                           {"values", a.values}});
+  }
+  out["zones"] = json::array();
+  for (std::size_t z = 0; z < r.zones.size(); ++z) {
+    const TurbulenceLoadsRow& row = r.factors.rows[r.zones[z]];
+    json j = station_row(row.spec, row.station_ft, row.station_name);
+    j["a_bar_g_per_ftps"] = row.a_bar_g_per_ftps;
+    j["sigma_dn_g"] =
+        std::vector<double>(r.sigma_dn_g.begin() + static_cast<long>(z * r.cells),
+                            r.sigma_dn_g.begin() + static_cast<long>((z + 1) * r.cells));
+    out["zones"].push_back(std::move(j));
+  }
+  const TurbulenceLoadsRow& w = r.factors.rows[r.worst_row];
+  json worst = station_row(w.spec, w.station_ft, w.station_name);
+  worst["a_bar_g_per_ftps"] = w.a_bar_g_per_ftps;
+  out["worst_zone"] = worst;
+  out["cells"] = r.cells;
+  out["missing_cells"] = r.missing_cells;
+  out["sigma_w_ftps"] = field.sigma_w_ftps;
+  out["worst_sigma_dn_g"] = r.worst_sigma_dn_g;
+  if (r.class_names.empty()) {
+    out["classes"] = nullptr;
+  } else {
+    json classes = json::array();
+    for (std::size_t k = 0; k < r.class_names.size(); ++k) {
+      classes.push_back(
+          {{"name", r.class_names[k]},
+           {"threshold_g", k == 0 ? json(nullptr) : json(r.class_thresholds_g[k - 1])},
+           {"cells", r.class_counts[k]}});
+    }
+    out["classes"] = classes;
+    json index = json::array();
+    for (std::int8_t k : r.class_index) {
+      index.push_back(k == kMissingClass ? json(nullptr) : json(static_cast<int>(k)));
+    }
+    out["class_index"] = index;
+  }
+  if (r.worst_cell) {
+    const std::size_t c = *r.worst_cell;
+    out["worst_cell"] = {{"cell", c},
+                         {"coordinates", cell_coordinates(field, c)},
+                         {"sigma_w_ftps", field.sigma_w_ftps[c]},
+                         {"worst_sigma_dn_g", r.worst_sigma_dn_g[c]}};
+  } else {
+    out["worst_cell"] = nullptr;
+  }
   return text(out, indent);
 }
 

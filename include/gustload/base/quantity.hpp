@@ -74,6 +74,8 @@ enum class Quantity {
   alleviation_factor,   ///< F_g, the flight profile alleviation factor of CS-25.341(a)(6)
   operating_altitude,   ///< Z_mo, maximum operating altitude (CS-25.1527), ft
   angular_frequency,    ///< omega of a frequency response, rad/s
+  radar_range,          ///< distance of a radar cell from the aircraft, ft
+  scan_angle,           ///< azimuth or elevation of a radar cell, deg
 };
 // clang-format on
 

@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gustload/analysis/hazard_map.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/output/report_study.hpp"
 
@@ -137,5 +138,19 @@ std::string draw_xy_figure(const XYChart& chart, FigureFormat format, const Figu
 /// onto one of `inputs`.
 void write_xy_figure(const XYChart& chart, const std::string& path, const FigureOptions& options,
                      const std::vector<std::string>& inputs = {});
+
+/// The hazard map (hazard_map.hpp) as a radar display draws it: the aircraft at the centre,
+/// azimuth 0 (ahead) up and increasing clockwise, each cell an annular sector between the
+/// midpoints of its neighbouring ranges and azimuths, coloured by the worst zone's sigma_dn [g]
+/// (the colour box, with the thresholds' names at their loads), missing cells left blank, range
+/// rings labelled in the range's own units (km for metric ranges, nmi or ft otherwise). With
+/// elevation or time axes, a cell shows the largest load over them (a composite). Data: x, y,
+/// sigma_dn, one block per run of present cells along a ray, then the rings. InputError for bad
+/// options or a map with no present cell.
+FigureSource hazard_map_figure_source(const TurbulenceField& field, const HazardMapResult& map,
+                                      FigureFormat format, const FigureOptions& options);
+/// The map's image drawn by gnuplot (the figure file's bytes).
+std::string draw_hazard_map_figure(const TurbulenceField& field, const HazardMapResult& map,
+                                   FigureFormat format, const FigureOptions& options);
 
 }  // namespace gustload

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gustload/analysis/cabin_envelope.hpp"
+#include "gustload/analysis/hazard_map.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 
@@ -42,7 +43,23 @@ struct ReportStudy {
   std::optional<CabinGrid> cabin_grid;
   std::vector<CabinEnvelope> cabin;
   std::vector<std::string> warnings;
+  /// A radar scan's hazard map (hazard_map.hpp) at the study's condition, models (those without
+  /// the gravity term) and stations, with its radar-display figure (SVG): the report's scan
+  /// section. None without a scan file.
+  struct Scan {
+    TurbulenceField field;
+    HazardMapResult map;
+    std::string figure_svg;
+  };
+  std::optional<Scan> scan;
 };
+
+/// The scan section of `study` for `field` (classes from `thresholds`, if any): hazard_map at the
+/// study's condition, models and stations (CS-25.341(b)'s default scale and cut-off), and its
+/// figure drawn by gnuplot. InputError as hazard_map and draw_hazard_map_figure, or when every
+/// model of the study has the gravity term (A-bar is not defined for it).
+ReportStudy::Scan report_scan(const ReportStudy& study, TurbulenceField field,
+                              const std::optional<SeverityThresholds>& thresholds = std::nullopt);
 
 /// The study of `request`; with `flight` (its condition, models and wind are taken from the
 /// request), the validation too. stations_given: whether request.stations was chosen by the user

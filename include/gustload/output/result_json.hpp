@@ -30,6 +30,7 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/hazard_map.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/model/aircraft.hpp"
@@ -74,6 +75,15 @@ std::string to_json(const TunedGustResult& r, int indent = 2);
 /// station_ft, station, a_bar_g_per_ftps, n0_hz, u_sigma_tas_ftps, design_dn_g,
 /// a_bar_at_twice_cutoff_g_per_ftps), notes.
 std::string to_json(const TurbulenceLoadsResult& r, int indent = 2);
+
+/// hazard_map: source, variable, sigma_w_units, factors (turbulence_loads' object), axes (role,
+/// name, units, to_library, values as in the file), zones (model, lag_per_s, station_ft,
+/// station, a_bar_g_per_ftps, sigma_dn_g per cell), worst_zone, cells, missing_cells,
+/// sigma_w_ftps and worst_sigma_dn_g per cell (null: missing), classes (name, threshold_g, cells;
+/// null without thresholds) and class_index per cell (null: missing), worst_cell (cell,
+/// coordinates in ft/deg/s per axis, sigma_w_ftps, worst_sigma_dn_g; null when all are missing).
+/// Cells are row-major over the axes, the last fastest.
+std::string to_json(const TurbulenceField& field, const HazardMapResult& r, int indent = -1);
 
 /// One model's cabin envelope: model, lag_per_s, gravity, samples, rms_quadratic_g2 [c0, c1,
 /// c2], stations (station_ft, dn_max_g, t_max_s, dn_min_g, t_min_s, rms_g, breakpoint).
