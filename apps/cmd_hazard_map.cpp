@@ -97,8 +97,7 @@ std::string map_text(const TurbulenceField& field, const HazardMapResult& r) {
   } else {
     t += "\nworst cell: none (every cell is missing)\n";
   }
-  for (const auto& n : r.factors.notes) t += "# note: " + n + "\n";
-  return t;
+  return t;  // the factors' notes (F_g, N0) concern turbulence-loads' other columns: JSON only
 }
 
 void run_hazard_map(const Context& ctx, const HazardMapCliOptions& o) {

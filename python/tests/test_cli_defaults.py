@@ -176,6 +176,13 @@ class KeywordDefaultsAreTheCliDefaults(unittest.TestCase):
         self.expect("turbulence-loads", "--scale-ft", turbulence, "scale_ft")
         self.expect("turbulence-loads", "--max-frequency-hz", turbulence, "max_frequency_hz")
 
+    def test_hazard_map_keywords_are_its_options(self):
+        hazard_map = [(gustload.hazard_map, None)]
+        self.expect("hazard-map", "--scale-ft", hazard_map, "scale_ft")
+        self.expect("hazard-map", "--max-frequency-hz", hazard_map, "max_frequency_hz")
+        self.expect("hazard-map", "--step-ft", hazard_map, "step_ft")
+        self.expect("hazard-map", "--variable", hazard_map, "variable")
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -75,7 +75,7 @@ class HazardMap(unittest.TestCase):
         tmp = TempDir()
         try:
             path = tmp.write("s.csv", "range [m], azimuth [deg], sigma_w\n1, 0, 1\n")
-            with self.assertRaisesRegex(gustload.InputError, "column 3 .sigma_w.: no unit"):
+            with self.assertRaisesRegex(gustload.InputError, "column 3 ..sigma_w..: no unit"):
                 gustload.hazard_map(self.aircraft, field=path, models=SPECS)
         finally:
             tmp.cleanup()
@@ -99,6 +99,30 @@ class HazardMapCli(unittest.TestCase):
         self.assertEqual([c["cells"] for c in printed["classes"]], list(r.class_counts))
         self.assertEqual(printed["worst_cell"]["cell"], r.worst_cell)
         self.assertEqual(printed["factors"]["scale_ft"], r.factors.scale_ft)
+
+    def test_netcdf_reads_back_in_scipy_with_the_map_and_the_fill_values(self):
+        from scipy.io import netcdf_file  # an independent NetCDF reader
+        tmp = TempDir()
+        try:
+            path = os.path.join(os.path.dirname(tmp.write("x", "")), "map.nc")
+            cli_json("hazard-map", "--field", SCAN, "--model", "1", "--station", "cg",
+                     "--station", "aft", "--netcdf", path)
+            r = gustload.hazard_map(gustload.boeing_757_200(), field=SCAN,
+                                    models=[gustload.ModelSpec(1)], stations=["cg", "aft"])
+            with netcdf_file(path, "r", mmap=False) as f:
+                self.assertEqual(f.Conventions, b"CF-1.8")
+                self.assertEqual(f.variables["sigma_dn"].dimensions, ("zone", "range", "azimuth"))
+                self.assertEqual(f.variables["sigma_dn"].units, b"9.80665 m s-2")
+                fill = f.variables["sigma_dn"]._FillValue
+                dn = f.variables["sigma_dn"][:].copy()
+                np.testing.assert_array_equal(f.variables["range"][:], r.axes[0].values)
+        finally:
+            tmp.cleanup()
+        for z, zone in enumerate(r.zones):
+            missing = np.isnan(zone.sigma_dn_g)
+            self.assertEqual(int(missing.sum()), 35)
+            np.testing.assert_array_equal(dn[z][missing], fill)
+            np.testing.assert_array_equal(dn[z][~missing], zone.sigma_dn_g[~missing])
 
 
 if __name__ == "__main__":

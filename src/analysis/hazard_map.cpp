@@ -112,7 +112,18 @@ void TurbulenceField::check() const {
   for (std::size_t c = 0; c < sigma_w_ftps.size(); ++c) {
     const double s = sigma_w_ftps[c];
     if (std::isnan(s)) continue;  // missing
-    check_quantity(Quantity::turbulence_sigma, s, fmt::format("{}, cell {}: ", what, c));
+    if (in_range(Quantity::turbulence_sigma, s)) continue;
+    // Named by its coordinates as the file gives them.
+    std::string where;
+    std::size_t rest = c;
+    for (std::size_t k = axes.size(); k-- > 0;) {
+      const ScanAxis& a = axes[k];
+      where = fmt::format("{} {} {}{}{}", a.name, a.values[rest % a.values.size()], a.units,
+                          where.empty() ? "" : ", ", where);
+      rest /= a.values.size();
+    }
+    check_quantity(Quantity::turbulence_sigma, s,
+                   fmt::format("{}, cell {} ({}): ", what, c, where));
   }
 }
 

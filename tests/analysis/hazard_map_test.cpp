@@ -4,6 +4,7 @@
 // and read back through netCDF-C, and the radar-display figure.
 #include "gustload/analysis/hazard_map.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
@@ -91,9 +92,10 @@ testing::NcFile polar_file(const std::string& sigma_units, const std::string& ra
                            double factor) {
   testing::NcFile f;
   f.dimensions = {{"azimuth", 3}, {"range", 2}};  // azimuth first: any order by name
-  f.variables.push_back({"azimuth", {"azimuth"}, {0, 10, 20}, NC_DOUBLE, {{"units", "degree"}}});
   f.variables.push_back(
-      {"range", {"range"}, {300, 600}, NC_DOUBLE, {{"units", range_units}}});  // 300 m, 600 m
+      {"azimuth", {"azimuth"}, {0, 10, 20}, NC_DOUBLE, {{"units", "degree"}}, {}});
+  f.variables.push_back(
+      {"range", {"range"}, {300, 600}, NC_DOUBLE, {{"units", range_units}}, {}});  // 300 m, 600 m
   // sigma_w [azimuth, range] in ft/s times factor; -999 is the fill value.
   f.variables.push_back({"sigma_w",
                          {"azimuth", "range"},
@@ -215,10 +217,10 @@ TEST(HazardMapFile, FourDimensionalNetcdfAndMissingValueAndPacking) {
   f.netcdf4 = true;
   f.dimensions = {{"time", 2}, {"elevation", 1}, {"range", 2}, {"azimuth", 2}};
   f.variables.push_back(
-      {"time", {"time"}, {0, 30}, NC_DOUBLE, {{"units", "seconds since 2024-06-01 12:00:00"}}});
-  f.variables.push_back({"elevation", {"elevation"}, {0.5}, NC_DOUBLE, {{"units", "degrees"}}});
-  f.variables.push_back({"range", {"range"}, {1, 2}, NC_DOUBLE, {{"units", "km"}}});
-  f.variables.push_back({"azimuth", {"azimuth"}, {-10, 10}, NC_DOUBLE, {{"units", "degree"}}});
+      {"time", {"time"}, {0, 30}, NC_DOUBLE, {{"units", "seconds since 2024-06-01 12:00:00"}}, {}});
+  f.variables.push_back({"elevation", {"elevation"}, {0.5}, NC_DOUBLE, {{"units", "degrees"}}, {}});
+  f.variables.push_back({"range", {"range"}, {1, 2}, NC_DOUBLE, {{"units", "km"}}, {}});
+  f.variables.push_back({"azimuth", {"azimuth"}, {-10, 10}, NC_DOUBLE, {{"units", "degree"}}, {}});
   // Packed shorts: value = 0.01 * raw; raw -1 is the missing_value, 32767 the _FillValue (the
   // double scale_factor is added below: numeric attributes here take the variable's type).
   f.variables.push_back({"sigma_w",
@@ -303,7 +305,7 @@ TEST(HazardMapFile, BadFilesAreRefusedNamingFileVariableAndField) {
 
   testing::NcFile wrong_dim = polar_file("m/s", "m", 1);
   wrong_dim.dimensions[1].first = "gate";
-  wrong_dim.variables[1] = {"gate", {"gate"}, {300, 600}, NC_DOUBLE, {{"units", "m"}}};
+  wrong_dim.variables[1] = {"gate", {"gate"}, {300, 600}, NC_DOUBLE, {{"units", "m"}}, {}};
   wrong_dim.variables[2].dimensions = {"azimuth", "gate"};
   testing::write_netcdf(dir.path("gate.nc"), wrong_dim);
   EXPECT_NE(error(dir.path("gate.nc"))
@@ -325,15 +327,16 @@ TEST(HazardMapFile, BadFilesAreRefusedNamingFileVariableAndField) {
   EXPECT_NE(error(dir.path("decreasing.nc")).find("coordinate 'azimuth' [degree], index 1"),
             std::string::npos);
 
-  testing::NcFile too_fast = polar_file("m/s", "m", 100);  // 400 m/s: outside sigma_w's range
+  testing::NcFile too_fast = polar_file("m/s", "m", 100);  // 100 m/s = 328 ft/s: out of range
   testing::write_netcdf(dir.path("fast.nc"), too_fast);
-  EXPECT_NE(error(dir.path("fast.nc")).find("cell 3: turbulence intensity sigma_w"),
+  EXPECT_NE(error(dir.path("fast.nc"))
+                .find("cell 0 (azimuth 0 degree, range 300 m): turbulence intensity sigma_w"),
             std::string::npos)
       << error(dir.path("fast.nc"));
 
   const std::string csv_no_unit =
       dir.write("no_unit.csv", "range [m], azimuth [deg], sigma_w\n100, 0, 1\n");
-  EXPECT_NE(error(csv_no_unit).find("no_unit.csv, header (line 1), column 3 (sigma_w): no unit"),
+  EXPECT_NE(error(csv_no_unit).find("no_unit.csv, header (line 1), column 3 ('sigma_w'): no unit"),
             std::string::npos)
       << error(csv_no_unit);
   const std::string csv_twice =
@@ -345,7 +348,7 @@ TEST(HazardMapFile, BadFilesAreRefusedNamingFileVariableAndField) {
   EXPECT_NE(error(csv_no_azimuth).find("azimuth"), std::string::npos) << error(csv_no_azimuth);
   const std::string csv_bad_range =
       dir.write("bad_range.csv", "range [m/s], azimuth [deg], sigma_w [m/s]\n1, 0, 1\n");
-  EXPECT_NE(error(csv_bad_range).find("column 1 (range [m/s]): 'm/s' is not a range unit"),
+  EXPECT_NE(error(csv_bad_range).find("column 1 ('range [m/s]'): 'm/s' is not a range unit"),
             std::string::npos)
       << error(csv_bad_range);
 }

@@ -19,6 +19,7 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/hazard_map.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/wind/wind.hpp"
@@ -126,6 +127,14 @@ TEST(CliDefaults, CertificationOptionsAreTheRequestsOfTunedGustAndTurbulenceLoad
   expect_number("turbulence-loads", "--scale-ft", b.scale_ft);
   ASSERT_TRUE(b.max_frequency_hz.has_value());
   expect_number("turbulence-loads", "--max-frequency-hz", *b.max_frequency_hz);
+}
+
+TEST(CliDefaults, HazardMapOptionsAreHazardMapRequests) {
+  const HazardMapRequest h;
+  expect_number("hazard-map", "--scale-ft", h.scale_ft);
+  ASSERT_TRUE(h.max_frequency_hz.has_value());
+  expect_number("hazard-map", "--max-frequency-hz", *h.max_frequency_hz);
+  expect_number("hazard-map", "--step-ft", CabinGrid{}.step_ft);
 }
 
 // The output of `gustload ARGS` (it must succeed).

@@ -126,12 +126,11 @@ TEST(CliHazardMap, BadInputsAreRefusedNamingTheOptionAndTheFile) {
   testing::TempDir dir;
   const std::string csv = dir.write("bad.csv", "range [m], azimuth [deg], sigma_w\n1, 0, 1\n");
   testing::expect_refused(testing::run_cli("hazard-map --model 1 --field " + testing::quoted(csv)),
-                          1, "--field: " + csv + ", header (line 1), column 3 (sigma_w): no unit",
+                          1, "--field: " + csv + ", header (line 1), column 3 ('sigma_w'): no unit",
                           "no unit");
   testing::expect_refused(testing::run_cli("hazard-map --model 1 --field " +
                                            testing::quoted(kScan) + " --variable edr"),
-                          1, "no variable 'edr' (variables: range, azimuth, sigma_w)",
-                          "a missing variable");
+                          1, "storm_scan.nc: no variable 'edr' (variables: ", "a missing variable");
   testing::expect_refused(
       testing::run_cli("hazard-map --model 1 --field " + testing::quoted(kScan) + " --plot " +
                        testing::quoted(dir.path("map.gif"))),
@@ -140,7 +139,7 @@ TEST(CliHazardMap, BadInputsAreRefusedNamingTheOptionAndTheFile) {
   testing::expect_refused(
       testing::run_cli("hazard-map --model 1 --field " + testing::quoted(kScan) + " --netcdf " +
                        testing::quoted(kScan)),
-      1, "", "the output onto the input");
+      1, "it is an input of this run", "the output onto the input");
   testing::expect_refused(testing::run_cli("hazard-map --model 1 --field " +
                                            testing::quoted(kScan) + " --station cg --cabin"),
                           1, "--station", "--station with --cabin");
@@ -154,7 +153,7 @@ TEST(CliHazardMap, ReportGainsTheScanSection) {
       testing::quoted(kScan) + " --scan-thresholds light=0.05 --out " + testing::quoted(page));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = testing::read_file(page);
-  for (const char* text : {"\"scan\":{", "\"svg\":\"<?xml", "A-bar per model and station",
+  for (const char* text : {"\"scan\":{", "\"svg\":\"\\u003c?xml", "A-bar per model and station",
                            "Cells of the scan", "class light", "--scan "}) {
     EXPECT_NE(html.find(text), std::string::npos) << text;
   }

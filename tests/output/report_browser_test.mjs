@@ -15,7 +15,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 function argument(name, fallback) {
   const i = process.argv.indexOf(name);
@@ -134,6 +134,19 @@ const cases = [
     zoomedTo: [80, 84],    // starts on the validation window, as Figs. 15-17
     screenshot: true,
   },
+  {
+    name: 'radar-scan',    // the scan section: the hazard map's image and its two tables
+    args: ['--condition', 'R191-06', '--model', '1', '--station', 'aft', '--wind', 'step:9.84@0.06',
+           '--duration', '5', '--scan',
+           path.join(path.dirname(fileURLToPath(import.meta.url)), '..', '..', 'examples', 'radar',
+                     'storm_scan.nc'),
+           '--scan-thresholds', 'light=0.05,moderate=0.1'],
+    models: 1,
+    stations: 1,
+    samples: 251,
+    scanTables: 2,
+    screenshot: true,
+  },
 ];
 
 const browser = await chromium.launch({
@@ -197,9 +210,22 @@ try {
     // Table 1 values, Table 3, dimensional derivatives, Table 2 coefficients, short period, poles
     // and zeros, peaks, difference equations, the CS-25.341 turbulence and tuned-gust tables; with
     // flight data also Table 4 and the error metrics. And the cabin's worst stations.
-    const expectedTables = 11 + (c.flightPerStation ? 2 : 0);
+    const expectedTables = 11 + (c.flightPerStation ? 2 : 0) + (c.scanTables || 0);
     check(status.tables === expectedTables,
           tag + `${status.tables} tables rendered, expected ${expectedTables}`);
+    // The scan section is shown, with its map decoded (an SVG image of its own size), only with
+    // --scan.
+    const scan = await page.evaluate(() => {
+      const img = document.querySelector('#scan img');
+      return { hidden: document.getElementById('scan').hidden,
+               width: img ? img.naturalWidth : 0, complete: img ? img.complete : false };
+    });
+    if (c.scanTables) {
+      check(!scan.hidden && scan.complete && scan.width > 300,
+            tag + `scan map: hidden ${scan.hidden}, complete ${scan.complete}, width ${scan.width}`);
+    } else {
+      check(scan.hidden, tag + 'the scan section shows without --scan');
+    }
     if (c.zoomedTo) {
       const range = await page.evaluate(() => window.gustloadReport.xRange('plot-load-0'));
       check(Math.abs(range[0] - c.zoomedTo[0]) < 1e-9 && Math.abs(range[1] - c.zoomedTo[1]) < 1e-9,
