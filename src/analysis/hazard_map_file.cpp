@@ -384,7 +384,10 @@ std::string hazard_map_netcdf_bytes(const TurbulenceField& field, const HazardMa
     check(nc_def_var(ncid, a.name.c_str(), NC_DOUBLE, 1, &dim, &var), a.name);
     put_text(ncid, var, "units", a.units);
     put_text(ncid, var, "long_name", fmt::format("radar {}", scan_axis_role_name(a.role)));
-    if (!a.standard_name.empty()) put_text(ncid, var, "standard_name", a.standard_name);
+    // CF has a standard name for time only among the scan's coordinates.
+    if (!a.standard_name.empty() || a.role == ScanAxisRole::time) {
+      put_text(ncid, var, "standard_name", a.standard_name.empty() ? "time" : a.standard_name);
+    }
     if (a.role == ScanAxisRole::time) put_text(ncid, var, "axis", "T");
     grid_dims.push_back(dim);
     coord_ids.push_back(var);

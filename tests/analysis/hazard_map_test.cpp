@@ -251,6 +251,27 @@ TEST(HazardMapFile, FourDimensionalNetcdfAndMissingValueAndPacking) {
   EXPECT_EQ(cell_coordinates(field, 7)[0], 30);
   const HazardMapResult r = hazard_map(boeing_757_200(), field, request_of({model(1)}, {"cg"}));
   EXPECT_EQ(r.missing_cells, 2u);
+  // Written on the same grid: sigma_dn(zone, time, elevation, range, azimuth), time a CF time.
+  const std::string out = dir.path("map.nc");
+  write_hazard_map_netcdf(out, field, r, "a test");
+  int ncid = -1, v = -1, ndims = 0, dims[5] = {};
+  ASSERT_EQ(nc_open(out.c_str(), NC_NOWRITE, &ncid), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(ncid, "sigma_dn", &v), NC_NOERR);
+  nc_inq_varndims(ncid, v, &ndims);
+  ASSERT_EQ(ndims, 5);
+  nc_inq_vardimid(ncid, v, dims);
+  std::string order;
+  for (int d : dims) {
+    char name[NC_MAX_NAME + 1] = {};
+    nc_inq_dimname(ncid, d, name);
+    order += std::string(order.empty() ? "" : ",") + name;
+  }
+  EXPECT_EQ(order, "zone,time,elevation,range,azimuth");
+  int t = -1;
+  nc_inq_varid(ncid, "time", &t);
+  EXPECT_EQ(nc_text(ncid, t, "units"), "seconds since 2024-06-01 12:00:00");
+  EXPECT_EQ(nc_text(ncid, t, "standard_name"), "time");
+  nc_close(ncid);
 }
 
 TEST(HazardMapFile, CsvOfCellsFillsTheGridAndCountsAbsentCells) {
