@@ -10,3 +10,4 @@
 #include "gustload/io/output_file.hpp"
 #include "gustload/io/record.hpp"
 #include "gustload/io/record_units.hpp"
+#include "gustload/io/scan_reader.hpp"

@@ -143,14 +143,13 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
     }
   }
   if (scans_ > 0 && t_s == last_t_s_) {
-    throw InputError(fmt::format(
-        "scan at t = {} s: the same time as the previous scan (a duplicate): skipped", t_s));
+    throw InputError(
+        fmt::format("scan at t = {} s: the same time as the previous scan (a duplicate)", t_s));
   }
   if (scans_ > 0 && t_s < last_t_s_) {
     throw InputError(fmt::format(
-        "scan at t = {} s: late (the latest scan was at {} s; the state has moved past it): "
-        "skipped",
-        t_s, last_t_s_));
+        "scan at t = {} s: late (the latest scan was at {} s; the state has moved past it)", t_s,
+        last_t_s_));
   }
   std::vector<double> r, b;  // the finite bins
   std::vector<std::size_t> bin_of;
@@ -160,7 +159,7 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
     b.push_back(wg_ftps[j]);
     bin_of.push_back(j);
   }
-  if (r.empty()) throw InputError(fmt::format("scan at t = {} s: every bin is NaN: skipped", t_s));
+  if (r.empty()) throw InputError(fmt::format("scan at t = {} s: every bin is NaN", t_s));
   const double t0 = scans_ == 0 ? t_s : t0_s_;
   const std::int64_t k_n =
       scans_ == 0 ? 0
@@ -188,8 +187,7 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
   }
   if (u.empty()) {
     throw InputError(fmt::format(
-        "scan at t = {} s: it reaches {} ft, short of the next sample ({} ft ahead at {} ft/s): "
-        "skipped",
+        "scan at t = {} s: it reaches {} ft, short of the next sample ({} ft ahead at {} ft/s)",
         t_s, r.back(), V * (t0 + static_cast<double>(k_n) * dt_s_ - t_s), V));
   }
 

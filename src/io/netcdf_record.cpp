@@ -22,6 +22,7 @@
 #include "gustload/base/text.hpp"
 #include "gustload/io/record_units.hpp"
 #include "io/netcdf_classic_header.hpp"
+#include "io/netcdf_scans.hpp"
 
 namespace gustload {
 
@@ -542,6 +543,155 @@ void NetcdfRecordReader::fail_header(std::size_t column, std::string_view messag
   const std::string name = column < variables_.size() ? variables_[column].name : "?";
   const std::string label = column < columns_.size() ? columns_[column].label() : "?";
   throw InputError(fmt::format("{}, variable '{}' ({}): {}", path_, name, label, message));
+}
+
+// ---- radar scans: time(time), range(range), wg(time, range) ----
+
+namespace {
+
+class NetcdfScanReader final : public ScanReader {
+ public:
+  explicit NetcdfScanReader(std::string path) : path_(std::move(path)) {
+    const std::optional<std::uint64_t> classic_bytes = check_classic_header(path_);
+    const NetcdfLock lock;
+    if (const int status = nc_open(path_.c_str(), NC_NOWRITE, &ncid_); status != NC_NOERR) {
+      ncid_ = -1;
+      throw InputError(fmt::format("{}: cannot open as NetCDF: {}", path_, nc_strerror(status)));
+    }
+    try {
+      open(classic_bytes);
+    } catch (...) {
+      nc_close(ncid_);
+      ncid_ = -1;
+      throw;
+    }
+  }
+  ~NetcdfScanReader() override {
+    if (ncid_ >= 0) {
+      const NetcdfLock lock;
+      nc_close(ncid_);
+    }
+  }
+  NetcdfScanReader(const NetcdfScanReader&) = delete;
+  NetcdfScanReader& operator=(const NetcdfScanReader&) = delete;
+
+  bool next(RadarScan& scan) override {
+    if (step_ >= times_s_.size()) return false;
+    const std::size_t i = step_++;
+    if (std::isnan(times_s_[i])) {
+      throw InputError(
+          fmt::format("{}, variable '{}', index {}: the time is absent", path_, time_variable_, i));
+    }
+    RadarScan s;
+    s.t_s = times_s_[i];
+    s.line = i + 1;
+    s.range_ft = range_ft_;
+    s.wg_ftps.resize(range_ft_.size());
+    {
+      const NetcdfLock lock;
+      const std::size_t start[2] = {i, 0}, count[2] = {1, range_ft_.size()};
+      if (nc_get_vara_double(ncid_, wg_.id, start, count, s.wg_ftps.data()) != NC_NOERR) {
+        throw InputError(fmt::format("{}, variable 'wg', index {}: cannot read", path_, i));
+      }
+    }
+    for (double& x : s.wg_ftps) {
+      const bool absent = std::isnan(x) || x < wg_.valid_min || x > wg_.valid_max ||
+                          std::find(wg_.absent.begin(), wg_.absent.end(), x) != wg_.absent.end();
+      x = absent ? kNan : (x * wg_.scale + wg_.offset) * wg_factor_;
+    }
+    scan = std::move(s);
+    return true;
+  }
+  bool recoverable() const override { return false; }
+  const std::string& name() const override { return path_; }
+
+ private:
+  // Callers hold the lock.
+  void open(std::optional<std::uint64_t> classic_bytes) {
+    const TimeCoordinate time = find_time_coordinate(ncid_, path_);
+    time_variable_ = time.variable;
+    int wg_id = -1;
+    if (nc_inq_varid(ncid_, "wg", &wg_id) != NC_NOERR) {
+      throw InputError(fmt::format("{}: no variable 'wg' (wg(time, range), a speed)", path_));
+    }
+    int ndims = 0;
+    nc_inq_varndims(ncid_, wg_id, &ndims);
+    int dims[2] = {-1, -1};
+    if (ndims == 2) nc_inq_vardimid(ncid_, wg_id, dims);
+    if (ndims != 2 || dims[0] != time.dimension_id) {
+      throw InputError(
+          fmt::format("{}, variable 'wg': expected wg({}, range)", path_, time.dimension));
+    }
+    char range_dim[NC_MAX_NAME + 1] = {};
+    std::size_t bins = 0;
+    nc_inq_dim(ncid_, dims[1], range_dim, &bins);
+    int range_id = -1;
+    if (nc_inq_varid(ncid_, range_dim, &range_id) != NC_NOERR) {
+      throw InputError(fmt::format("{}: no coordinate variable '{}'({}) for wg's ranges", path_,
+                                   range_dim, range_dim));
+    }
+    const std::string range_units = text_attribute(ncid_, range_id, "units").value_or("");
+    const auto range_factor = unit_factor(UnitKind::length, range_units);
+    if (!range_factor) {
+      throw InputError(fmt::format("{}, variable '{}': units '{}' are not a length (ft or m)",
+                                   path_, range_dim, range_units));
+    }
+    const std::string wg_units = text_attribute(ncid_, wg_id, "units").value_or("");
+    const auto speed = unit_factor(UnitKind::speed, wg_units);
+    if (!speed) {
+      throw InputError(fmt::format("{}, variable 'wg': units '{}' are not a speed (ft/s or m/s)",
+                                   path_, wg_units));
+    }
+    wg_factor_ = *speed;
+    const std::string positive = ascii_lower(
+        text_attribute(ncid_, wg_id, "positive")
+            .value_or(text_attribute(ncid_, NC_GLOBAL, "gustload_wg_positive").value_or("down")));
+    if (positive == "up") {
+      wg_factor_ = -wg_factor_;
+    } else if (positive != "down") {
+      throw InputError(fmt::format("{}, variable 'wg': positive = '{}': expected 'up' or 'down'",
+                                   path_, positive));
+    }
+    if (bins == 0 || (classic_bytes && bins > *classic_bytes)) {
+      throw InputError(
+          fmt::format("{}: the range dimension '{}' has {} bins", path_, range_dim, bins));
+    }
+    range_ft_.resize(bins);
+    const std::size_t start = 0;
+    if (nc_get_vara_double(ncid_, range_id, &start, &bins, range_ft_.data()) != NC_NOERR) {
+      throw InputError(fmt::format("{}, variable '{}': cannot read the ranges", path_, range_dim));
+    }
+    for (double& r : range_ft_) r *= *range_factor;
+    wg_.id = wg_id;
+    nc_type type = 0;
+    nc_inq_vartype(ncid_, wg_id, &type);
+    if (auto f = number_attribute(ncid_, wg_id, "scale_factor"); f.size() == 1) wg_.scale = f[0];
+    if (auto f = number_attribute(ncid_, wg_id, "add_offset"); f.size() == 1) wg_.offset = f[0];
+    const auto fill = number_attribute(ncid_, wg_id, "_FillValue");
+    wg_.absent.push_back(fill.size() == 1 ? fill[0] : default_fill(type));
+    for (double m : number_attribute(ncid_, wg_id, "missing_value")) wg_.absent.push_back(m);
+    if (auto r = number_attribute(ncid_, wg_id, "valid_range"); r.size() == 2) {
+      wg_.valid_min = r[0];
+      wg_.valid_max = r[1];
+    }
+    if (auto m = number_attribute(ncid_, wg_id, "valid_min"); m.size() == 1) wg_.valid_min = m[0];
+    if (auto m = number_attribute(ncid_, wg_id, "valid_max"); m.size() == 1) wg_.valid_max = m[0];
+    times_s_ = read_times_s(ncid_, path_, time, classic_bytes);
+  }
+
+  std::string path_;
+  int ncid_ = -1;
+  std::string time_variable_;
+  std::vector<double> times_s_, range_ft_;
+  NetcdfRecordReader::Variable wg_;
+  double wg_factor_ = 1;
+  std::size_t step_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<ScanReader> netcdf_scan_reader(const std::string& path) {
+  return std::make_unique<NetcdfScanReader>(path);
 }
 
 }  // namespace gustload

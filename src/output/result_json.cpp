@@ -607,4 +607,37 @@ std::string batch_json_records(const BatchFilesResult& r, const BatchChunk& chun
 
 std::string batch_json_end() { return "\n  ]\n}\n"; }
 
+std::string to_json(const Forecast& f, int indent) {
+  json out;
+  out["t_s"] = f.t_s;
+  out["t_first_s"] = f.t_first_s;
+  out["horizon_s"] = f.horizon_s;
+  out["samples"] = f.samples;
+  out["rows"] = json::array();
+  for (const ForecastRow& r : f.rows) {
+    json j = station_row(r.spec, r.station_ft, r.station_name);
+    j["peak_abs_g"] = r.peak_abs_g;
+    j["t_peak_s"] = r.t_peak_s;
+    j["lead_time_s"] = r.lead_time_s;
+    j["dn_max_g"] = r.dn_max_g;
+    j["dn_min_g"] = r.dn_min_g;
+    j["rms_max_g"] = r.rms_max_g;
+    j["sigma_noise_g"] = r.sigma_noise_g;
+    if (r.severity) j["severity"] = *r.severity;
+    if (!r.dn_g.empty()) j["dn_g"] = r.dn_g;
+    out["rows"].push_back(std::move(j));
+  }
+  out["alerts"] = json::array();
+  for (const ForecastAlert& a : f.alerts) {
+    json j = station_row(a.spec, a.station_ft, a.station_name);
+    j["level"] = a.level;
+    j["threshold_g"] = a.threshold_g;
+    j["t_s"] = a.t_s;
+    j["lead_time_s"] = a.lead_time_s;
+    out["alerts"].push_back(std::move(j));
+  }
+  out["notes"] = f.notes;
+  return text(out, indent);
+}
+
 }  // namespace gustload

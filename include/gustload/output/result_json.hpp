@@ -28,6 +28,7 @@
 #include "gustload/analysis/cabin_envelope.hpp"
 #include "gustload/analysis/derive_wind.hpp"
 #include "gustload/analysis/edr.hpp"
+#include "gustload/analysis/forecast.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
 #include "gustload/analysis/validation.hpp"
@@ -164,5 +165,12 @@ std::string to_json(const CabinGrid& grid, const WrittenFigure& figure, int inde
 /// report: out (the page's path, "-" for stdout), plots (report_chart_count), series (load
 /// series of the study), samples.
 std::string to_json(const ReportStudy& study, const std::string& page_path, int indent = -1);
+
+/// One forecast of `gustload predict` (Predictor::update), a JSON line: t_s, t_first_s, horizon_s,
+/// samples, rows (model, lag_per_s, station_ft, station, peak_abs_g, t_peak_s, lead_time_s,
+/// dn_max_g, dn_min_g, rms_max_g (null before a window is full), sigma_noise_g, severity (only
+/// with thresholds), dn_g (only when kept)), alerts (model, lag_per_s, station_ft, station, level,
+/// threshold_g, t_s, lead_time_s), notes.
+std::string to_json(const Forecast& f, int indent = -1);
 
 }  // namespace gustload
