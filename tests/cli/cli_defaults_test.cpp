@@ -17,6 +17,7 @@
 #include "gustload/analysis/cabin_envelope.hpp"
 #include "gustload/analysis/derive_wind.hpp"
 #include "gustload/analysis/edr.hpp"
+#include "gustload/analysis/forecast.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
 #include "gustload/analysis/validation.hpp"
@@ -78,6 +79,14 @@ TEST(CliDefaults, CabinGridAndHazardWindowAreTheLibrarys) {
     expect_number(command, "--step-ft", CabinGrid{}.step_ft);
   }
   expect_number("hazard", "--window-s", HazardOptions{}.window_s);
+}
+
+TEST(CliDefaults, PredictOptionsAreForecastRequests) {
+  const ForecastRequest q;
+  expect_number("predict", "--dt", q.dt_s);
+  expect_number("predict", "--window-s", q.window_s);
+  expect_number("predict", "--noise-ftps", q.noise_ftps);
+  expect_number("predict", "--step-ft", CabinGrid{}.step_ft);
 }
 
 TEST(CliDefaults, WindAndEdrOptionsAreWindContextsAndEdrOptions) {
