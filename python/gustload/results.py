@@ -421,6 +421,59 @@ class HazardRow(Result):
 
 
 @dataclass(frozen=True, eq=False)
+class ForecastRow(Result):
+    """One model at one station (or the cabin's worst zone) over a scan's forecast (Predictor)."""
+
+    _none_for_nan = True
+    model: int
+    lag_per_s: Optional[float]
+    station_ft: float
+    station: str
+    peak_abs_g: float
+    t_peak_s: float
+    lead_time_s: float                # t_peak_s - the scan's time
+    dn_max_g: float
+    dn_min_g: float
+    rms_max_g: float                  # NaN while fewer loads than the window exist
+    sigma_noise_g: float              # 0 without noise_ftps
+    severity: Optional[str] = _omit_none()  # only with thresholds
+    dn_g: Optional[Array] = _omit_none()    # keep_series only
+    spec: Optional[ModelSpec] = _extra(default=None)
+    kussner_terms: Optional[int] = _omit_none()
+    dof: Optional[str] = _omit_none()
+
+
+@dataclass(frozen=True, eq=False)
+class ForecastAlert(Result):
+    """The highest alert level a row's trailing rms reaches, first at t_s (lead_time_s ahead)."""
+
+    model: int
+    lag_per_s: Optional[float]
+    station_ft: float
+    station: str
+    level: str
+    threshold_g: float
+    t_s: float
+    lead_time_s: float
+    spec: Optional[ModelSpec] = _extra(default=None)
+    kussner_terms: Optional[int] = _omit_none()
+    dof: Optional[str] = _omit_none()
+
+
+@dataclass(frozen=True, eq=False)
+class Forecast(Result):
+    """Predictor.update: one scan's forecast (a JSON line of `gustload predict --format json`)."""
+
+    t_s: float
+    t_first_s: float
+    horizon_s: float
+    samples: int
+    rows: List[ForecastRow]
+    alerts: List[ForecastAlert]
+    notes: List[str]
+
+
+@dataclass(frozen=True, eq=False)
 class HazardResult(Result):
     """hazard of a study (`gustload hazard`): one row per model and station, and their rolling
     rms as one array [row, sample] (NaN until the window is full)."""

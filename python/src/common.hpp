@@ -177,6 +177,7 @@ void bind_streaming(py::module_& m);
 void bind_output_file(py::module_& m);
 void bind_cabin_envelope(py::module_& m);
 void bind_hazard(py::module_& m);
+void bind_forecast(py::module_& m);
 void bind_edr(py::module_& m);
 void bind_derive_wind(py::module_& m);
 void bind_gust_loads(py::module_& m);

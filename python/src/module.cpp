@@ -42,6 +42,7 @@ PYBIND11_MODULE(_gustload, m) {
   gp::bind_output_file(m);
   gp::bind_cabin_envelope(m);
   gp::bind_hazard(m);
+  gp::bind_forecast(m);
   gp::bind_edr(m);
   gp::bind_derive_wind(m);
   gp::bind_gust_loads(m);
