@@ -60,6 +60,7 @@ Predictor::Predictor(const Aircraft& aircraft, const ForecastRequest& q)
   loads_ = specs_.size() * engine_stations_.size();
   past_rows_ = window_;  // window - 1 past loads at most, and one spare
   past_.assign(past_rows_ * loads_, 0.0);
+  rms_window_.emplace(window_, false);
 }
 
 const double* Predictor::past_row(std::int64_t sample) const {
@@ -124,8 +125,11 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
                                  range_ft.size(), wg_ftps.size()));
   }
   for (std::size_t j = 0; j < range_ft.size(); ++j) {
-    check_quantity(Quantity::distance_stamp, range_ft[j],
-                   fmt::format("scan at t = {} s: range bin {}: ", t_s, j));
+    // The messages are formatted only for a bad value (two checks a bin, thousands a scan).
+    if (!in_range(Quantity::distance_stamp, range_ft[j])) {
+      check_quantity(Quantity::distance_stamp, range_ft[j],
+                     fmt::format("scan at t = {} s: range bin {}: ", t_s, j));
+    }
     if (range_ft[j] < 0) {
       throw InputError(fmt::format(
           "scan at t = {} s: range bin {} is {} ft, behind the c.g.: ranges are ahead (>= 0)", t_s,
@@ -137,7 +141,7 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
           "increase",
           t_s, j, range_ft[j], j - 1, range_ft[j - 1]));
     }
-    if (!std::isnan(wg_ftps[j])) {
+    if (!std::isnan(wg_ftps[j]) && !in_range(Quantity::gust_velocity, wg_ftps[j])) {
       check_quantity(Quantity::gust_velocity, wg_ftps[j],
                      fmt::format("scan at t = {} s: bin {} (range {} ft): ", t_s, j, range_ft[j]));
     }
@@ -267,24 +271,27 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
     row.spec = spec;
     row.station_ft = d;
     row.station_name = std::move(name);
-    row.rms_max_g = kNaN;
-    TrailingWindow window(window_);
+    TrailingWindow& window = *rms_window_;
+    window.reset();
     std::vector<double> first_reach;  // per class: the first forecast time its threshold is met
     if (thresholds_) first_reach.assign(thresholds_->classes.size(), kNaN);
     std::size_t peak = first;
+    double ms_max = kNaN;
     for (std::size_t k = 0; k < rows; ++k) {
       window.push(dn[k]);
       if (k < first) continue;
       if (std::abs(dn[k]) > std::abs(dn[peak])) peak = k;
       if (!window.full()) continue;
-      const double rms = window.rms();
-      if (!(rms <= row.rms_max_g)) row.rms_max_g = rms;
+      // The largest mean square (the rms is its root, monotone: one square root a row).
+      const double ms = window.mean_square();
+      if (!(ms <= ms_max)) ms_max = ms;
       for (std::size_t c = 0; c < first_reach.size(); ++c) {
-        if (std::isnan(first_reach[c]) && rms >= thresholds_->classes[c].second) {
+        if (std::isnan(first_reach[c]) && std::sqrt(ms) >= thresholds_->classes[c].second) {
           first_reach[c] = time_of(k);
         }
       }
     }
+    row.rms_max_g = std::sqrt(ms_max);
     const auto fc = std::span<const double>(dn).subspan(first);
     row.dn_max_g = *std::max_element(fc.begin(), fc.end());
     row.dn_min_g = *std::min_element(fc.begin(), fc.end());

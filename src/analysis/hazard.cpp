@@ -22,12 +22,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- TrailingWindow ----
 
-TrailingWindow::TrailingWindow(std::size_t samples) : n_(samples) {
+TrailingWindow::TrailingWindow(std::size_t samples, bool extremes)
+    : n_(samples), extremes_(extremes) {
   if (samples < 1 || samples > kMaxHazardWindowSamples) {
     throw InputError(fmt::format("a trailing window of {} samples: it needs 1 to {}", samples,
                                  kMaxHazardWindowSamples));
   }
   ring_.assign(n_, 0.0);
+  if (!extremes_) return;
   for (MonotoneQueue* q : {&max_q_, &min_q_}) {
     q->value.assign(n_, 0.0);
     q->sample.assign(n_, 0);
@@ -78,15 +80,19 @@ void TrailingWindow::push(double x) noexcept {
     fresh_ = CompensatedSum{};
     fresh_count_ = 0;
   }
-  push_queue(max_q_, x, true);
-  push_queue(min_q_, x, false);
+  if (extremes_) {
+    push_queue(max_q_, x, true);
+    push_queue(min_q_, x, false);
+  }
   ++pushed_;
 }
 
-double TrailingWindow::rms() const noexcept {
+double TrailingWindow::mean_square() const noexcept {
   if (!full()) return kNaN;
-  return std::sqrt(std::max(0.0, running_.value()) / static_cast<double>(n_));
+  return std::max(0.0, running_.value()) / static_cast<double>(n_);
 }
+
+double TrailingWindow::rms() const noexcept { return std::sqrt(mean_square()); }
 
 double TrailingWindow::max() const noexcept {
   return max_q_.count > 0 ? max_q_.value[max_q_.head] : kNaN;

@@ -82,6 +82,25 @@ TEST(TrailingWindow, ExtremesMatchAScanOfEachWindow) {
   }
 }
 
+TEST(TrailingWindow, WithoutExtremesTheRmsIsTheSameToTheBit) {
+  // The forecasts' windows (analysis/forecast.hpp) keep the rms only: the same sums, so the same
+  // rms and mean square (its square before the root) at every sample; the extremes are NaN.
+  TrailingWindow full(37), rms_only(37, false);
+  double x = 0.3;
+  for (int k = 0; k < 500; ++k) {
+    x = std::fmod(x * 7.13 + 0.61, 2.0) - 1.0;
+    full.push(x);
+    rms_only.push(x);
+    ASSERT_EQ(std::isnan(full.rms()), std::isnan(rms_only.rms()));
+    if (!full.full()) continue;
+    ASSERT_EQ(full.rms(), rms_only.rms()) << k;
+    ASSERT_EQ(rms_only.rms(), std::sqrt(rms_only.mean_square())) << k;
+  }
+  EXPECT_TRUE(std::isnan(rms_only.max()));
+  EXPECT_TRUE(std::isnan(rms_only.min()));
+  EXPECT_FALSE(std::isnan(full.max()));
+}
+
 TEST(TrailingWindow, ResetStartsAgain) {
   TrailingWindow w(3);
   for (double v : {5.0, 5.0, 5.0, 5.0}) w.push(v);

@@ -62,8 +62,10 @@ namespace gustload {
 /// Trailing-window rms, max and min of one stream (see the top of this file).
 class TrailingWindow {
  public:
-  /// 1 <= n <= kMaxHazardWindowSamples samples (InputError otherwise).
-  explicit TrailingWindow(std::size_t samples);
+  /// 1 <= n <= kMaxHazardWindowSamples samples (InputError otherwise). Without `extremes` the
+  /// window keeps the rms only (max() and min() are NaN): a forecast's rms per sample costs a
+  /// third.
+  explicit TrailingWindow(std::size_t samples, bool extremes = true);
 
   /// Adds one sample (finite: the caller checks). No allocation.
   void push(double x) noexcept;
@@ -74,6 +76,8 @@ class TrailingWindow {
   bool full() const noexcept { return pushed_ >= n_; }
   /// rms of the last n samples; NaN until the window is full.
   double rms() const noexcept;
+  /// rms() squared, without the square root (a maximum over samples needs one root at the end).
+  double mean_square() const noexcept;
   /// Extremes of the last min(n, pushed) samples; NaN before any push.
   double max() const noexcept;
   double min() const noexcept;
@@ -88,6 +92,7 @@ class TrailingWindow {
   void push_queue(MonotoneQueue& q, double x, bool for_max) noexcept;
 
   std::size_t n_;
+  bool extremes_ = true;
   std::vector<double> ring_;  // the last n samples
   std::size_t next_ = 0;      // ring_ slot of the next sample
   std::uint64_t pushed_ = 0;
