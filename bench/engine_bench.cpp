@@ -12,6 +12,13 @@
 //   engine_bench emit --dir D                 writes the engine's load series of D's winds to
 //                                             stdout (float64, [record][model][station][sample])
 //                                             for the SciPy comparison's difference
+//   engine_bench latency --cli PATH --out F [--scans N] [--rate R]
+//                                             the latency of `gustload predict --scans -`: from
+//                                             a scan line written to its standard input (60 s
+//                                             of reach at 0.02 s) to its JSON line read back,
+//                                             every scan timed; R scans a second (0: the next
+//                                             line once the previous forecast is back, i.e. at
+//                                             full speed); p50, p99, max to F as JSON
 //
 // The job everywhere: the four models of the paper (model 4 with L = 20 1/s) of the B757-200 at
 // its first flight condition, h = 0.02 s, stations fwd, cg, aft (or 100 stations spread over the
@@ -19,6 +26,9 @@
 // 5 timing take one model at a time (single_model below).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -39,6 +49,7 @@
 #include <vector>
 
 #include "gustload/analysis/batch_files.hpp"
+#include "gustload/analysis/forecast.hpp"
 #include "gustload/engine/batch.hpp"
 #include "gustload/engine/streaming.hpp"
 #include "gustload/io/npy.hpp"
@@ -462,6 +473,192 @@ bool write_npy(const std::string& path, const std::vector<double>& all, std::siz
   return static_cast<bool>(out);
 }
 
+// ---- forecasts from radar scans (analysis/forecast.hpp) -------------------------------------
+
+// The forecast job: the four models at fwd, cg and aft (or the cabin's worst zone), scans of a
+// 60 s reach at h = 0.02 s (3001 bins, one per sample) every 0.1 s (5 samples flown between).
+constexpr std::size_t kForecastBins = 3001;
+constexpr std::size_t kScanStepSamples = 5;
+
+ForecastRequest forecast_request(bool cabin, double noise_ftps) {
+  ForecastRequest q;
+  q.models = {ModelSpec::make(1), ModelSpec::make(2), ModelSpec::make(3), ModelSpec::make(4, 20.0)};
+  q.stations = {"fwd", "cg", "aft"};
+  if (cabin) {
+    q.stations.clear();
+    q.cabin = aircraft_cabin_grid(boeing_757_200());
+  }
+  q.noise_ftps = noise_ftps;
+  return q;
+}
+
+// Seconds per scan of every one of `repeats` runs of `scans` updates (after 10 to fill the
+// window's past), one thread.
+std::vector<double> forecast_scan_seconds(bool cabin, double noise_ftps, int repeats,
+                                          std::size_t scans = 40) {
+  const std::size_t warm = 10;
+  const std::vector<double> wind =
+      make_winds(1, kForecastBins + (warm + scans + 1) * kScanStepSamples);
+  const double V = flight_point().true_airspeed_ftps;
+  std::vector<double> range(kForecastBins);
+  for (std::size_t j = 0; j < kForecastBins; ++j) range[j] = V * kDt * static_cast<double>(j);
+  std::vector<double> out;
+  for (int rep = 0; rep < repeats; ++rep) {
+    Predictor p(boeing_757_200(), forecast_request(cabin, noise_ftps));
+    const auto scan = [&](std::size_t n) {
+      const std::size_t k = n * kScanStepSamples;
+      const Forecast f =
+          p.update(kDt * static_cast<double>(k), range, std::span(wind).subspan(k, kForecastBins));
+      benchmark::DoNotOptimize(f.rows.data());
+    };
+    for (std::size_t n = 0; n < warm; ++n) scan(n);
+    const auto t0 = Clock::now();
+    for (std::size_t n = warm; n < warm + scans; ++n) scan(n);
+    out.push_back(std::chrono::duration<double>(Clock::now() - t0).count() /
+                  static_cast<double>(scans));
+  }
+  return out;
+}
+
+// The latency of `gustload predict --scans -` behind pipes (see the top of this file).
+int latency_main(int argc, char** argv) {
+  std::string cli, out_path;
+  std::size_t scans = 10000;
+  double rate = 10;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--cli")
+      cli = value;
+    else if (key == "--out")
+      out_path = value;
+    else if (key == "--scans")
+      scans = std::stoull(value);
+    else if (key == "--rate")
+      rate = std::stod(value);
+    else {
+      std::fprintf(stderr, "engine_bench latency: unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  if (cli.empty() || out_path.empty() || scans < 2 || !(rate >= 0)) {
+    std::fprintf(stderr,
+                 "usage: engine_bench latency --cli PATH --out FILE [--scans N] [--rate R]\n");
+    return 2;
+  }
+  // The scan lines (the grid in the first only), made before the clock starts.
+  const std::vector<double> wind = make_winds(1, kForecastBins + scans * kScanStepSamples);
+  const double V = flight_point().true_airspeed_ftps;
+  std::vector<std::string> lines(scans);
+  for (std::size_t n = 0; n < scans; ++n) {
+    nlohmann::json j;
+    j["t_s"] = kDt * static_cast<double>(n * kScanStepSamples);
+    if (n == 0) {
+      std::vector<double> range(kForecastBins);
+      for (std::size_t b = 0; b < kForecastBins; ++b) range[b] = V * kDt * static_cast<double>(b);
+      j["range_ft"] = range;
+    }
+    j["wg_ftps"] = std::vector<double>(
+        wind.begin() + static_cast<std::ptrdiff_t>(n * kScanStepSamples),
+        wind.begin() + static_cast<std::ptrdiff_t>(n * kScanStepSamples + kForecastBins));
+    lines[n] = j.dump() + "\n";
+  }
+  int to_child[2], from_child[2];
+  if (pipe(to_child) != 0 || pipe(from_child) != 0) return 1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(to_child[0], 0);
+    dup2(from_child[1], 1);
+    close(to_child[1]);
+    close(from_child[0]);
+    execl(cli.c_str(), cli.c_str(), "--format", "json", "predict", "--scans", "-", "--condition",
+          boeing_757_200().conditions.front().name.c_str(), "--model", "1", "--model", "2",
+          "--model", "3", "--model", "4", "--lag", "20", "--station", "fwd", "--station", "cg",
+          "--station", "aft", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(to_child[0]);
+  close(from_child[1]);
+  std::vector<Clock::time_point> sent(scans), received(scans);
+  std::size_t got = 0;
+  std::string pending;
+  char buffer[1 << 16];
+  // Reads what the child has written, timestamping each complete line; waits up to timeout_ms.
+  const auto read_some = [&](int timeout_ms) {
+    pollfd fd{from_child[0], POLLIN, 0};
+    if (poll(&fd, 1, timeout_ms) <= 0) return true;
+    const ssize_t n = read(from_child[0], buffer, sizeof buffer);
+    if (n <= 0) return false;
+    const auto now = Clock::now();
+    for (ssize_t i = 0; i < n; ++i) {
+      if (buffer[i] == '\n') {
+        if (got < scans) received[got] = now;
+        ++got;
+      }
+    }
+    return true;
+  };
+  const auto start = Clock::now();
+  for (std::size_t n = 0; n < scans; ++n) {
+    if (rate > 0) {
+      const auto due = start + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(static_cast<double>(n) / rate));
+      while (Clock::now() < due) {
+        const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now());
+        if (!read_some(static_cast<int>(std::max<long long>(0, ms.count())))) break;
+      }
+    }
+    sent[n] = Clock::now();
+    const char* p = lines[n].data();
+    std::size_t left = lines[n].size();
+    while (left > 0) {
+      const ssize_t w = write(to_child[1], p, left);
+      if (w <= 0) return 1;
+      p += w;
+      left -= static_cast<std::size_t>(w);
+      read_some(0);
+    }
+    if (rate == 0) {
+      while (got <= n) {
+        if (!read_some(1000)) break;
+      }
+    }
+  }
+  close(to_child[1]);
+  while (got < scans && read_some(5000)) {
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got != scans || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "engine_bench latency: %zu of %zu forecasts back, exit status %d\n", got,
+                 scans, status);
+    return 1;
+  }
+  std::vector<double> ms(scans);
+  for (std::size_t n = 0; n < scans; ++n) {
+    ms[n] = std::chrono::duration<double, std::milli>(received[n] - sent[n]).count();
+  }
+  std::vector<double> sorted = ms;
+  std::sort(sorted.begin(), sorted.end());
+  const auto pct = [&](double q) {
+    return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * (sorted.size() - 1)))];
+  };
+  nlohmann::json j;
+  j["scans"] = scans;
+  j["rate_per_s"] = rate;
+  j["bins"] = kForecastBins;
+  j["p50_ms"] = pct(0.50);
+  j["p90_ms"] = pct(0.90);
+  j["p99_ms"] = pct(0.99);
+  j["max_ms"] = sorted.back();
+  j["min_ms"] = sorted.front();
+  j["wall_s"] = std::chrono::duration<double>(Clock::now() - start).count();
+  std::ofstream(out_path) << j.dump(2) << "\n";
+  std::fprintf(stderr, "latency: %zu scans at %s: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", scans,
+               rate > 0 ? fmt::format("{} scans/s", rate).c_str() : "full speed", pct(0.5),
+               pct(0.99), sorted.back());
+  return 0;
+}
+
 int compare_main(int argc, char** argv) {
   std::string dir;
   std::size_t records = 1000, samples = 30000, csv_rows = 2'000'000;
@@ -636,6 +833,11 @@ int compare_main(int argc, char** argv) {
     return 1;
   }
 
+  // Forecasts per scan (the job of forecast_request), one thread.
+  const auto t_forecast = forecast_scan_seconds(false, 0, reps);
+  const auto t_forecast_noise = forecast_scan_seconds(false, 1.0, reps);
+  const auto t_forecast_cabin = forecast_scan_seconds(true, 0, reps);
+
   fma_peak = std::max(fma_peak, fma_peak_per_s(engine3_single.kernel(), peak_reps));
   fma_peak_cpu = std::max(fma_peak_cpu, fma_peak_per_s(engine3_single.kernel(), peak_reps, true));
   const double batch_core_s = best_of(t_stats) * T / static_cast<double>(total_samples);
@@ -673,6 +875,13 @@ int compare_main(int argc, char** argv) {
   j["streaming_push_only_reps_s_per_sample"] = stream_push_s;
   j["streaming_block_reps_s_per_sample"] = stream_block_s;
   j["csv_reps_s"] = t_csv;
+  j["forecast_scan_reps_s"] = t_forecast;
+  j["forecast_noise_scan_reps_s"] = t_forecast_noise;
+  j["forecast_cabin_scan_reps_s"] = t_forecast_cabin;
+  j["forecast_scan_s"] = best_of(t_forecast);
+  j["forecast_noise_scan_s"] = best_of(t_forecast_noise);
+  j["forecast_cabin_scan_s"] = best_of(t_forecast_cabin);
+  j["forecast_samples"] = kForecastBins;
   j["npy_batch_1_thread_reps_s"] = t_npy_1;
   // Best of each (the report's figures).
   j["engine_stats_s"] = best_of(t_stats);
@@ -940,6 +1149,7 @@ int main(int argc, char** argv) {
   try {
     if (argc > 1 && std::string(argv[1]) == "compare") return compare_main(argc, argv);
     if (argc > 1 && std::string(argv[1]) == "emit") return emit_main(argc, argv);
+    if (argc > 1 && std::string(argv[1]) == "latency") return latency_main(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "engine_bench: %s\n", e.what());
     return 1;

@@ -27,6 +27,7 @@ EMIT_COMMAND (engine_bench emit --dir DIR) streams the engine's series record by
 compared with SciPy's, outside the timed sections, for the largest difference.
 """
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -148,7 +149,22 @@ def spread(times):
     return {"best": min(times), "median": statistics.median(times), "max": max(times)}
 
 
-def report(c, s, fmt, json_path=None):
+def forecast_results(c, latency):
+    """Forecasts from radar scans: per scan, per sample against the batch engine, latency."""
+    K = c["forecast_samples"]
+    batch_1 = c["batch_1_thread_s_per_sample"]
+    out = {"forecast_samples": K}
+    for key in ("forecast", "forecast_noise", "forecast_cabin"):
+        reps = c[f"{key}_scan_reps_s"]
+        out[f"{key}_scan_ms"] = min(reps) * 1e3
+        out[f"{key}_scan_spread_ms"] = {k: v * 1e3 for k, v in spread(reps).items()}
+        out[f"{key}_over_batch_per_sample"] = min(reps) / K / batch_1
+    for name, lat in latency.items():
+        out[f"latency_{name}"] = lat
+    return out
+
+
+def report(c, s, fmt, json_path=None, latency=None):
     T = c["threads"]
     R, N = c["records"], c["samples"]
     total = R * N
@@ -272,6 +288,7 @@ def report(c, s, fmt, json_path=None):
         "max_abs_diff_g": max_diff,
         "cpu": c["cpu"],
     }
+    result.update(forecast_results(c, latency or {}))
     if json_path:
         with open(json_path, "w") as out:
             json.dump(result, out, indent=2)
@@ -372,6 +389,21 @@ def report(c, s, fmt, json_path=None):
     print(f"  largest |engine - SciPy|: {s['max_abs_diff_series_g']:.3g} g over every load sample, "
           f"{s['max_abs_diff_stats_g']:.3g} g over the peaks and rms values (SciPy's two "
           f"pipelines differ by {s['max_abs_diff_scipy_pipelines_g']:.3g} g)")
+    f = result
+    print()
+    print(f"  forecasts from radar scans (gustload predict), 1 thread: {f['forecast_samples']} "
+          f"samples a scan (60 s reach), 4 models")
+    for key, name in (("forecast", "3 stations"), ("forecast_noise", "3 stations, with noise"),
+                      ("forecast_cabin", "the cabin's worst zone")):
+        sp = f[f"{key}_scan_spread_ms"]
+        print(f"  {'  per scan, ' + name:<54} {sp['best']:>9.3f} ms (median {sp['median']:.3f}, "
+              f"max {sp['max']:.3f}): {f[f'{key}_over_batch_per_sample']:.2f}x the batch "
+              f"engine per sample   (target <= 1.5x)")
+    for name, lat in (latency or {}).items():
+        rate = f"{lat['rate_per_s']:g} scans/s" if lat["rate_per_s"] > 0 else "full speed"
+        print(f"  {'  latency, line in -> forecast out, ' + rate:<54} p50 {lat['p50_ms']:.3f} ms, "
+              f"p99 {lat['p99_ms']:.3f} ms, max {lat['max_ms']:.3f} ms over {lat['scans']} scans"
+              f"   (target p99 < 5 ms)")
 
 
 def main():
@@ -382,7 +414,12 @@ def main():
     s = scipy_side(directory, reps, emit)
     c = json.load(open(f"{directory}/cpp.json"))
     json.dump(s, open(f"{directory}/scipy.json", "w"), indent=2)
-    report(c, s, fmt, json_path or None)
+    latency = {}
+    for name in ("full", "rate"):
+        path = f"{directory}/latency_{name}.json"
+        if os.path.exists(path):
+            latency[name] = json.load(open(path))
+    report(c, s, fmt, json_path or None, latency)
 
 
 if __name__ == "__main__":
