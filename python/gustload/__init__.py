@@ -24,6 +24,7 @@ from .results import (BatchFilesResult, BatchRecord, BatchStatistics,  # noqa: F
                       CabinEnvelope, CabinEnvelopeResult, CabinHazardResult, CabinSpan,
                       DerivedWind, EdrEstimate, ErrorMetrics, FlightTrace, HazardResult,
                       HazardMapResult, HazardMapZone, HazardRow, PrattWalkerLoad, ReportStudy,
-                      ScanAxis, StudyBlock, StudyResult, TunedGustCurve,
+                      ScanAxis, StudyBlock, StudyResult, TunedGustCurve, Forecast,
+                      ForecastAlert, ForecastRow,
                       TunedGustResult, TunedGustRow, TurbulenceLoadsResult, TurbulenceLoadsRow,
                       ValidationRow)
