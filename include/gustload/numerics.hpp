@@ -4,6 +4,7 @@
 
 #include "gustload/numerics/compensated_sum.hpp"
 #include "gustload/numerics/delta_form.hpp"
+#include "gustload/numerics/level_crossings.hpp"
 #include "gustload/numerics/load_statistics.hpp"
 #include "gustload/numerics/polynomial.hpp"
 #include "gustload/numerics/simd.hpp"

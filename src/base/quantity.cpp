@@ -105,6 +105,8 @@ constexpr std::array kQuantities = {
     false, "CS-25.341 tabulates the gust velocities to 60,000 ft"},
   QuantityInfo{Quantity::angular_frequency, "angular frequency omega", "rad/s", 0, 1e12, false,
     "0 (steady) to far above any sampled motion (pi/h <= 3.2e5 rad/s); H(j omega) stays finite"},
+  QuantityInfo{Quantity::load_level, "load level", "g", 0, 100, false,
+    "levels y >= 0 are counted at +y (up) and -y (down); a larger load is a unit error"},
 };
 // clang-format on
 
