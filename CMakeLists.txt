@@ -116,7 +116,7 @@ if(GUSTLOAD_BUILD_FUZZ)
   list(FILTER GUSTLOAD_SOURCES EXCLUDE REGEX
        "/src/(engine/batch|engine/batch_kernels|engine/streaming|numerics/simd|analysis/batch_files)\\.cpp$")
 endif()
-set(GUSTLOAD_RECORDS_OUTSIDE_IO wind/wind_file analysis/validation analysis/derive_wind analysis/batch_files)
+set(GUSTLOAD_RECORDS_OUTSIDE_IO wind/wind_file analysis/validation analysis/derive_wind analysis/batch_files analysis/exceedance)
 list(JOIN GUSTLOAD_RECORDS_OUTSIDE_IO "|" records_named)
 set(records_regex "/src/(io/[^/]+|${records_named})\\.cpp$")
 set(output_regex "/src/output/[^/]+\\.cpp$")

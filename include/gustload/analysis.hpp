@@ -6,6 +6,7 @@
 #include "gustload/analysis/cabin_envelope.hpp"
 #include "gustload/analysis/derive_wind.hpp"
 #include "gustload/analysis/edr.hpp"
+#include "gustload/analysis/exceedance.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
 #include "gustload/analysis/validation.hpp"

@@ -118,7 +118,9 @@ BatchRecordInfo BatchFilesStream::info(std::size_t record, const NpyArray*& arra
   return {source.file, std::nullopt, 0, 0, source.file};
 }
 
-bool BatchFilesStream::next(BatchChunk& chunk) {
+bool BatchFilesStream::next(BatchChunk& chunk) { return next(chunk, {}); }
+
+bool BatchFilesStream::next(BatchChunk& chunk, const BatchChunkVisitor& visit) {
   const BatchFilesRequest& q = request_;
   chunk.first = done_;
   chunk.records.clear();
@@ -211,6 +213,7 @@ bool BatchFilesStream::next(BatchChunk& chunk) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("records {}..{}: {}", done_ + 1, done_ + n, e.what()));
   }
+  if (visit) visit(chunk, spans, *engine_);
   done_ = end;
   if (done_ == total_) {
     for (const DiscreteModel& m : discrete_) {

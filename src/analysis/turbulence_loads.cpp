@@ -159,6 +159,19 @@ TurbulenceLoadsResult turbulence_loads(const Aircraft& aircraft,
       row.a_bar_g_per_ftps = m.a_bar;
       row.n0_hz = m.n0_hz;
       if (!m.n0_hz) n0_note = true;
+      if (discrete) {
+        // (2/h)^2 sin^2(w h/2) in place of w^2: the difference of consecutive samples.
+        const double h = *out.dt_s;
+        auto f2h = [&](double w) {
+          const double s = 2 * std::sin(0.5 * w * h) / h;
+          return s * s * gain2(w) * psd(w);
+        };
+        double lo = cutoff;
+        for (double b : breakpoints) lo = std::min(lo, b);
+        const double m2h = integrate_log_frequency(f2h, lo * 1e-7, cutoff, breakpoints).value;
+        const double rho = std::max(-1.0, 1 - 0.5 * h * h * m2h / m.m0);
+        row.sampled_n0_hz = std::acos(rho) / (2 * kPi * h);
+      }
       if (std::isfinite(cutoff)) {
         const double twice = discrete ? cutoff : 2 * cutoff;
         if (!discrete) {

@@ -337,7 +337,16 @@ std::vector<WrittenFigure> write_figures(const ReportStudy& study, const std::st
 }
 
 FigureSource xy_figure_source(const XYChart& chart, FigureFormat format, const FigureOptions& o) {
+  return xy_figure_source(chart, format, o, {});
+}
+
+FigureSource xy_figure_source(const XYChart& chart, FigureFormat format, const FigureOptions& o,
+                              const std::vector<XYStyle>& styles) {
   check_figure_options(o);
+  if (!styles.empty() && styles.size() != chart.series.size()) {
+    throw InputError(fmt::format("chart '{}': {} styles for {} series", chart.y_label,
+                                 styles.size(), chart.series.size()));
+  }
   if (chart.series.empty()) throw InputError("chart '" + chart.y_label + "': no series");
   FigureSource fig;
   fig.station_label = chart.y_label;
@@ -378,18 +387,23 @@ FigureSource xy_figure_source(const XYChart& chart, FigureFormat format, const F
   gp += "set key below samplen 3 noenhanced\n";
   gp += "plot ";
   for (std::size_t i = 0; i < chart.series.size(); ++i) {
-    const std::string colour = o.mono ? "#000000" : kPalette[i % std::size(kPalette)];
+    const XYSeries& series = chart.series[i];
+    const std::size_t c = styles.empty() ? i : styles[i].colour;
+    const std::string colour = o.mono ? "#000000" : kPalette[c % std::size(kPalette)];
+    const char* dash = styles.empty()     ? kDashes[i % std::size(kDashes)]
+                       : styles[i].dashed ? kDashes[1]
+                                          : kDashes[0];
     gp += fmt::format("'@DATA@' index {} using 1:2 with lines lw {} dt {} lc rgb '{}' title {}", i,
-                      o.mono ? 1.5 : 2.0, kDashes[i % std::size(kDashes)], colour,
-                      gnuplot_string(chart.series[i].label, "a series label"));
+                      o.mono ? 1.5 : 2.0, dash, colour,
+                      gnuplot_string(series.label, "a series label"));
     gp += i + 1 < chart.series.size() ? ", \\\n     " : "\n";
   }
   return fig;
 }
 
-std::string draw_xy_figure(const XYChart& chart, FigureFormat format,
-                           const FigureOptions& options) {
-  return detail::draw_with_gnuplot(xy_figure_source(chart, format, options), format,
+std::string draw_xy_figure(const XYChart& chart, FigureFormat format, const FigureOptions& options,
+                           const std::vector<XYStyle>& styles) {
+  return detail::draw_with_gnuplot(xy_figure_source(chart, format, options, styles), format,
                                    find_gnuplot());
 }
 

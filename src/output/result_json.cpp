@@ -276,6 +276,76 @@ std::string to_json(const TurbulenceLoadsResult& r, int indent) {
   return text(out, indent);
 }
 
+std::string to_json(const ExceedanceResult& r, int indent) {
+  json out;
+  out["aircraft"] = r.point.aircraft_name;
+  out["condition"] = r.point.condition_name;
+  const double V = r.point.true_airspeed_ftps;
+  out["true_airspeed_ftps"] = V;
+  out["dt_s"] = r.dt_s;
+  out["records"] = r.records;
+  out["turbulence"] = nullptr;
+  if (r.turbulence) {
+    out["turbulence"] = {
+        {"form", r.turbulence->form == TurbulenceForm::von_karman ? "vonkarman" : "dryden"},
+        {"sigma_ftps", r.turbulence->sigma_ftps},
+        {"scale_ft", r.turbulence->scale_ft}};
+  }
+  out["flight"] = r.flight.empty() ? json(nullptr) : json(r.flight);
+  out["rows"] = json::array();
+  bool peaks = false;
+  double band = 0;
+  for (const ExceedanceRow& row : r.rows) {
+    const LevelCrossings& c = row.counts;
+    peaks = c.options.peaks, band = c.options.dead_band_g;
+    json j;
+    if (row.spec) {
+      j = station_row(*row.spec, row.station_ft, row.station_name);
+      j["channel"] = nullptr;
+    } else {
+      j["model"] = nullptr;
+      j["lag_per_s"] = nullptr;
+      j["channel"] = row.channel;
+      j["station_ft"] = row.station_ft;
+      j["station"] = row.station_name;
+    }
+    j["duration_s"] = c.duration_s();
+    j["records"] = c.records;
+    j["samples"] = c.samples;
+    j["max_g"] = c.max_g;
+    j["min_g"] = c.min_g;
+    j["rms_g"] = c.rms_g();
+    j["levels_g"] = c.levels_g;
+    j["up_crossings"] = c.up;
+    j["down_crossings"] = c.down;
+    j["up_per_hour"] = c.per_hour(c.up);
+    j["down_per_hour"] = c.per_hour(c.down);
+    j["up_per_nmi"] = c.per_nmi(c.up, V);
+    j["down_per_nmi"] = c.per_nmi(c.down, V);
+    for (const char* key : {"positive_peaks", "negative_peaks", "positive_peaks_per_hour",
+                            "negative_peaks_per_hour"}) {
+      j[key] = nullptr;
+    }
+    if (c.options.peaks) {
+      j["positive_peaks"] = c.positive_peaks;
+      j["negative_peaks"] = c.negative_peaks;
+      j["positive_peaks_per_hour"] = c.per_hour(c.positive_peaks);
+      j["negative_peaks_per_hour"] = c.per_hour(c.negative_peaks);
+    }
+    j["sigma_g"] = value_or_null(row.sigma_g);
+    j["n0_hz"] = value_or_null(row.n0_hz);
+    j["rice_up_per_hour"] =
+        row.rice_up_per_hour.empty() ? json(nullptr) : json(row.rice_up_per_hour);
+    j["sampled_up_per_hour"] =
+        row.sampled_up_per_hour.empty() ? json(nullptr) : json(row.sampled_up_per_hour);
+    j["design_dn_g"] = value_or_null(row.design_dn_g);
+    out["rows"].push_back(std::move(j));
+  }
+  out["count"] = {{"peaks", peaks}, {"dead_band_g", band}};
+  out["notes"] = r.notes;
+  return text(out, indent);
+}
+
 std::string to_json(const StudyResult& study, const std::vector<CabinEnvelope>& envelopes,
                     int indent) {
   json out = study_header(study);

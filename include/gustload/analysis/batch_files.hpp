@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,13 @@ struct BatchChunk {
   std::vector<std::string> warnings;       ///< wind-file findings of these records
 };
 
+/// What BatchFilesStream::next may pass a chunk to before its winds are released: the chunk, its
+/// winds at h (as the engine ran them, [record of the chunk]) and the engine, for callers that
+/// need more than the statistics (exceedance.hpp counts each record's loads).
+using BatchChunkVisitor =
+    std::function<void(const BatchChunk& chunk, std::span<const std::span<const double>> winds_ftps,
+                       const BatchEngine& engine)>;
+
 /// A batch computed chunk by chunk in record order: what `gustload batch` writes as it goes, in
 /// memory bounded by a chunk (above) and the list of input files.
 class BatchFilesStream {
@@ -116,6 +124,8 @@ class BatchFilesStream {
   /// The next chunk (its vectors replaced); false, with an empty chunk, once every record is done.
   /// InputError naming the record (file, line, column) or the chunk's records.
   bool next(BatchChunk& chunk);
+  /// The same, passing the chunk to `visit` (when set) once its statistics are done.
+  bool next(BatchChunk& chunk, const BatchChunkVisitor& visit);
 
  private:
   struct Source;  // a wind file (a .npy array: its rows), or the synthetic records

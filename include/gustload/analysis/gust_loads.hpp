@@ -156,6 +156,12 @@ struct TurbulenceLoadsRow {
   std::optional<double> u_sigma_tas_ftps;
   std::optional<double> design_dn_g;
   std::optional<double> a_bar_at_twice_cutoff_g_per_ftps;  ///< convergence of A-bar
+  /// With dt_s: the rate at which the sampled load sequence up-crosses its mean, Hz, exact for a
+  /// Gaussian sequence: arccos(rho_1) / (2 pi h), rho_1 = 1 - (h^2/2) m2_h / m0, m2_h =
+  /// int (2/h)^2 sin^2(w h/2) |H|^2 S dw (the variance of (dn_k+1 - dn_k)/h). What a count over
+  /// the samples sees (exceedance.hpp); below N0, whose w^2 weighs the band near the Nyquist
+  /// frequency, where samples miss crossings between them, more.
+  std::optional<double> sampled_n0_hz;
   /// |H(j w)|^2 ~ w^p as w -> inf: p = 2 improper, 0 direct feedthrough, <= -2 strictly proper;
   /// -10 for the discrete model (dt_s given), integrated only up to the Nyquist frequency.
   int high_frequency_power = 0;

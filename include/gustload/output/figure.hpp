@@ -121,6 +121,13 @@ struct XYSeries {
   std::string label;
   std::vector<double> x, y;
 };
+/// A series' palette colour and line, where a chart sets them (the exceedance figure pairs a
+/// solid count with its dashed Rice curve in one colour); without styles the series' index picks
+/// both.
+struct XYStyle {
+  std::size_t colour = 0;
+  bool dashed = false;
+};
 struct XYChart {
   std::string x_label, y_label;  ///< with their units, e.g. "Gust gradient H, ft"
   bool log_x = false, log_y = false;
@@ -130,9 +137,13 @@ struct XYChart {
 /// mismatched sizes, non-finite values or non-positive values on a log axis.
 FigureSource xy_figure_source(const XYChart& chart, FigureFormat format,
                               const FigureOptions& options);
+/// The same with a style per series (styles.size() == chart.series.size(), or empty).
+FigureSource xy_figure_source(const XYChart& chart, FigureFormat format,
+                              const FigureOptions& options, const std::vector<XYStyle>& styles);
 /// The chart's image drawn by gnuplot (the figure file's bytes). InputError as xy_figure_source,
 /// or when gnuplot is missing or fails.
-std::string draw_xy_figure(const XYChart& chart, FigureFormat format, const FigureOptions& options);
+std::string draw_xy_figure(const XYChart& chart, FigureFormat format, const FigureOptions& options,
+                           const std::vector<XYStyle>& styles = {});
 /// Draws the chart with gnuplot to path (format from its extension), written atomically; never
 /// onto one of `inputs`.
 void write_xy_figure(const XYChart& chart, const std::string& path, const FigureOptions& options,

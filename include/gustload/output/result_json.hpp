@@ -28,6 +28,7 @@
 #include "gustload/analysis/cabin_envelope.hpp"
 #include "gustload/analysis/derive_wind.hpp"
 #include "gustload/analysis/edr.hpp"
+#include "gustload/analysis/exceedance.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
 #include "gustload/analysis/validation.hpp"
@@ -74,6 +75,16 @@ std::string to_json(const TunedGustResult& r, int indent = 2);
 /// station_ft, station, a_bar_g_per_ftps, n0_hz, u_sigma_tas_ftps, design_dn_g,
 /// a_bar_at_twice_cutoff_g_per_ftps), notes.
 std::string to_json(const TurbulenceLoadsResult& r, int indent = 2);
+
+/// exceedance: aircraft, condition, true_airspeed_ftps, dt_s, records, turbulence (form,
+/// sigma_ftps, scale_ft; null unless known), flight (null without), count (peaks, dead_band_g),
+/// rows (model and lag_per_s, null for a measured channel; channel, null for a model; station_ft,
+/// station, duration_s, records, samples, max_g, min_g, rms_g, levels_g [], up_crossings [],
+/// down_crossings [], up_per_hour [], down_per_hour [], up_per_nmi [], down_per_nmi [],
+/// positive_peaks [], negative_peaks [], positive_peaks_per_hour [], negative_peaks_per_hour []
+/// (the four null without --count peaks), sigma_g, n0_hz, rice_up_per_hour [] (null where
+/// Rice's curve is not defined), sampled_up_per_hour [] (likewise), design_dn_g), notes.
+std::string to_json(const ExceedanceResult& r, int indent = 2);
 
 /// One model's cabin envelope: model, lag_per_s, gravity, samples, rms_quadratic_g2 [c0, c1,
 /// c2], stations (station_ft, dn_max_g, t_max_s, dn_min_g, t_min_s, rms_g, breakpoint).
