@@ -22,7 +22,8 @@ from ._gustload import (GustloadWarning, InputError, InternalError,  # noqa: F40
 from . import results  # noqa: F401
 from .results import (BatchFilesResult, BatchRecord, BatchStatistics,  # noqa: F401
                       CabinEnvelope, CabinEnvelopeResult, CabinHazardResult, CabinSpan,
-                      DerivedWind, EdrEstimate, ErrorMetrics, FlightTrace, HazardResult,
+                      DerivedWind, EdrEstimate, ErrorMetrics, ExceedanceResult,
+                      ExceedanceRow, FlightTrace, HazardResult,
                       HazardRow, PrattWalkerLoad, ReportStudy, StudyBlock, StudyResult,
                       TunedGustCurve,
                       TunedGustResult, TunedGustRow, TurbulenceLoadsResult, TurbulenceLoadsRow,

@@ -349,6 +349,42 @@ class TurbulenceLoadsResult(Result):
     notes: List[str]
 
 
+# ---- exceedance (exceedance_files) ------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class ExceedanceRow(Result):
+    """exceedance_files: the counts of one model at one station, or of one measured channel."""
+
+    model: Optional[int]              # None for a measured channel
+    lag_per_s: Optional[float]
+    channel: Optional[str]            # the flight record's column; None for a model
+    station_ft: float
+    station: str
+    counts: Any                       # a LevelCrossings (levels_g, up, down, ..., merge())
+    sigma_g: Optional[float]          # Rice's sigma = A-bar sigma_w; None where not defined
+    n0_hz: Optional[float]            # Rice's N0
+    rice_up_per_hour: Optional[Array]  # 3600 N0 exp(-y^2 / (2 sigma^2)) per level
+    sampled_up_per_hour: Optional[Array]  # the exact rate of the sampled Gaussian sequence
+    design_dn_g: Optional[float]      # CS-25.341(b) A-bar U_sigma; None without F_g
+    spec: Optional[ModelSpec] = _extra()
+    kussner_terms: Optional[int] = _omit_none()  # model 5: 3 or 2
+    dof: Optional[str] = _omit_none()  # 'plunge' (pitch frozen); absent: pitch-plunge
+
+
+@dataclass(frozen=True, eq=False)
+class ExceedanceResult(Result):
+    """exceedance_files: level-crossing counts per model and station (`gustload exceedance`)."""
+
+    point: FlightPoint
+    dt_s: float
+    records: int                      # wind records counted
+    turbulence: Any                   # the records' TurbulenceSpec (Rice), or None
+    flight: Optional[str]             # the measured record read
+    rows: List[ExceedanceRow]         # models x stations (model-major), then measured channels
+    warnings: List[str]
+    notes: List[str]                  # why Rice's curve or the design value is None
+
+
 # ---- cabin envelope ---------------------------------------------------------------------------
 
 _ENVELOPE_COLUMNS = ("station_ft", "dn_max_g", "t_max_s", "dn_min_g", "t_min_s", "rms_g",
