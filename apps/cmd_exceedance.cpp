@@ -220,8 +220,13 @@ void run_exceedance(const Context& ctx, const ExceedanceOptions& o) {
         "--model: no wind record to run the models on (give --wind, --synthetic or "
         "wind files)");
   }
-  if (!o.levels.empty())
-    q.levels_g = for_option("--levels-g", [&] { return parse_levels(o.levels); });
+  if (!o.levels.empty()) {
+    q.levels_g = for_option("--levels-g", [&] {
+      std::vector<double> levels = parse_levels(o.levels);
+      (void)empty_level_crossings(levels, o.dt_s);  // each in range, strictly ascending
+      return levels;
+    });
+  }
   q.step_g = o.step_g;
   q.counting.peaks = o.count == "peaks";
   q.counting.dead_band_g = o.dead_band_g;

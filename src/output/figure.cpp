@@ -336,10 +336,6 @@ std::vector<WrittenFigure> write_figures(const ReportStudy& study, const std::st
   return written;
 }
 
-FigureSource xy_figure_source(const XYChart& chart, FigureFormat format, const FigureOptions& o) {
-  return xy_figure_source(chart, format, o, {});
-}
-
 FigureSource xy_figure_source(const XYChart& chart, FigureFormat format, const FigureOptions& o,
                               const std::vector<XYStyle>& styles) {
   check_figure_options(o);

@@ -135,11 +135,10 @@ struct XYChart {
 };
 /// Data (one gnuplot block per series) and script of the chart. InputError for an empty chart,
 /// mismatched sizes, non-finite values or non-positive values on a log axis.
+/// styles: one per series, or none.
 FigureSource xy_figure_source(const XYChart& chart, FigureFormat format,
-                              const FigureOptions& options);
-/// The same with a style per series (styles.size() == chart.series.size(), or empty).
-FigureSource xy_figure_source(const XYChart& chart, FigureFormat format,
-                              const FigureOptions& options, const std::vector<XYStyle>& styles);
+                              const FigureOptions& options,
+                              const std::vector<XYStyle>& styles = {});
 /// The chart's image drawn by gnuplot (the figure file's bytes). InputError as xy_figure_source,
 /// or when gnuplot is missing or fails.
 std::string draw_xy_figure(const XYChart& chart, FigureFormat format, const FigureOptions& options,
