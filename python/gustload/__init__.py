@@ -25,6 +25,6 @@ from .results import (BatchFilesResult, BatchRecord, BatchStatistics,  # noqa: F
                       DerivedWind, EdrEstimate, ErrorMetrics, FlightTrace, HazardResult,
                       HazardMapResult, HazardMapZone, HazardRow, PrattWalkerLoad, ReportStudy,
                       ScanAxis, StudyBlock, StudyResult, TunedGustCurve, Forecast,
-                      ForecastAlert, ForecastRow,
+                      ForecastAlert, ForecastRow, ExceedanceResult, ExceedanceRow,
                       TunedGustResult, TunedGustRow, TurbulenceLoadsResult, TurbulenceLoadsRow,
                       ValidationRow)

@@ -401,6 +401,40 @@ class HazardMapResult(Result):
     class_counts: Array               # int64, present cells per class
     class_index: Array                # int8, grid-shaped, -1: missing (empty without thresholds)
     worst_cell: Optional[int]         # flat index of the largest sigma_w
+# ---- exceedance (exceedance_files) ------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class ExceedanceRow(Result):
+    """exceedance_files: the counts of one model at one station, or of one measured channel."""
+
+    model: Optional[int]              # None for a measured channel
+    lag_per_s: Optional[float]
+    channel: Optional[str]            # the flight record's column; None for a model
+    station_ft: float
+    station: str
+    counts: Any                       # a LevelCrossings (levels_g, up, down, ..., merge())
+    sigma_g: Optional[float]          # Rice's sigma = A-bar sigma_w; None where not defined
+    n0_hz: Optional[float]            # Rice's N0
+    rice_up_per_hour: Optional[Array]  # 3600 N0 exp(-y^2 / (2 sigma^2)) per level
+    sampled_up_per_hour: Optional[Array]  # the exact rate of the sampled Gaussian sequence
+    design_dn_g: Optional[float]      # CS-25.341(b) A-bar U_sigma; None without F_g
+    spec: Optional[ModelSpec] = _extra()
+    kussner_terms: Optional[int] = _omit_none()  # model 5: 3 or 2
+    dof: Optional[str] = _omit_none()  # 'plunge' (pitch frozen); absent: pitch-plunge
+
+
+@dataclass(frozen=True, eq=False)
+class ExceedanceResult(Result):
+    """exceedance_files: level-crossing counts per model and station (`gustload exceedance`)."""
+
+    point: FlightPoint
+    dt_s: float
+    records: int                      # wind records counted
+    turbulence: Any                   # the records' TurbulenceSpec (Rice), or None
+    flight: Optional[str]             # the measured record read
+    rows: List[ExceedanceRow]         # models x stations (model-major), then measured channels
+    warnings: List[str]
+    notes: List[str]                  # why Rice's curve or the design value is None
 
 
 # ---- cabin envelope ---------------------------------------------------------------------------

@@ -62,6 +62,8 @@ void bind_quantity(py::module_& m) {
              "omega of a frequency response, rad/s")
       .value("radar_range", Quantity::radar_range, "distance of a radar cell, ft")
       .value("scan_angle", Quantity::scan_angle, "azimuth or elevation of a radar cell, deg");
+      .value("load_level", Quantity::load_level,
+             "a level of an exceedance count, or its dead band, g");
 
   py::class_<QuantityInfo>(m, "QuantityInfo", "One row of the quantity table.")
       .def_readonly("quantity", &QuantityInfo::quantity)

@@ -187,5 +187,6 @@ void bind_hazard_map(py::module_& m);
 /// results.TurbulenceLoadsResult of the library's (bind_gust_loads.cpp; also the factors of a
 /// hazard map, bind_hazard_map.cpp).
 py::object turbulence_loads_result(const TurbulenceLoadsResult& r);
+void bind_exceedance(py::module_& m);
 
 }  // namespace gustload::python

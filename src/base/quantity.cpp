@@ -109,6 +109,8 @@ constexpr std::array kQuantities = {
     "airborne weather radars see 300 nmi (1.8e6 ft) at most; a larger value is a unit error"},
   QuantityInfo{Quantity::scan_angle, "scan angle", "deg", -360, 360, false,
     "an azimuth or elevation is within one turn either way"},
+  QuantityInfo{Quantity::load_level, "load level", "g", 0, 100, false,
+    "levels y >= 0 are counted at +y (up) and -y (down); a larger load is a unit error"},
 };
 // clang-format on
 

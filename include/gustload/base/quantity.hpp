@@ -76,6 +76,7 @@ enum class Quantity {
   angular_frequency,    ///< omega of a frequency response, rad/s
   radar_range,          ///< distance of a radar cell from the aircraft, ft
   scan_angle,           ///< azimuth or elevation of a radar cell, deg
+  load_level,           ///< a level of an exceedance count, or its dead band, g (>= 0)
 };
 // clang-format on
 
