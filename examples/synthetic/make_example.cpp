@@ -64,6 +64,7 @@ inline std::pair<std::string, std::string> synthetic_example_files(const Synthet
       "examples/synthetic/make_example.cpp\n",
       point.true_airspeed_ftps, e.condition, e.wind_seed);
   w += "# wg positive: down\n";
+  w += "# sampling: point\n";  // point samples of the field (docs/turbulence.md)
   w += "t [s], wg [ft/s]\n";
   for (std::size_t k = 0; k < wind.wg_ftps.size(); ++k) {
     w += fmt::format("{:.2f}, {:.6f}\n", wind.time_s(k), wind.wg_ftps[k]);
@@ -102,6 +103,7 @@ inline std::pair<std::string, std::string> synthetic_example_files(const Synthet
   f += "# Stations: nz_fwd at fwd (+65.21 ft), nz_cg at cg, nz_aft at aft (-52.89 ft).\n";
   f += "# acceleration: total\n";
   f += "# acceleration positive: up\n";
+  f += "# sampling: point\n";  // the model's response to the wind's point samples
   f += "t [s], nz_fwd [g], nz_cg [g], nz_aft [g]\n";
   for (std::size_t k = 0; k < wg.size(); ++k) {
     f += fmt::format("{:.2f}", wind.time_s(k));

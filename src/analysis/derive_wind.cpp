@@ -174,6 +174,9 @@ DerivedWind derive_wind(const DeriveWindRequest& q) {
 
   const std::unique_ptr<RecordReader> record = open_record(q.path);
   RecordReader& rec = *record;
+  // The wind is a sum of the recorder's channels and so has their sampling: the file's directive,
+  // or what recorders deliver (filtered before sampling: the EDR estimator's default).
+  const Sampling sampling = record_sampling(rec).value_or(Sampling{});
   const std::size_t t_col = rec.require_column(names.t);
   const auto t_factor = unit_factor(UnitKind::time, rec.columns()[t_col].unit);
   if (!t_factor) {
@@ -395,6 +398,7 @@ DerivedWind derive_wind(const DeriveWindRequest& q) {
       {"vane offset",
        fmt::format("{} ft ahead of the c.g.; times are at the c.g. (t + l/V)", q.vane_offset_ft)},
       {"mean true airspeed", fmt::format("{} ft/s", out.mean_airspeed_ftps)},
+      {"sampling", sampling.text()},
       {"wg positive", "down"},
   };
   return out;

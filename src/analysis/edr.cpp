@@ -19,16 +19,23 @@ namespace {
 constexpr double kPi = units::kPi;
 constexpr double kM = units::kMetersPerFoot;
 
-// A(f) = sum over m in Z of |1 + m r|^(-5/3), r = f_s / f >= 2 (f at or below Nyquist): the terms
-// m = +-1 .. M summed, the rest by the integral of 2 (m r)^(-5/3) from M + 1/2 (midpoint rule:
-// its error is below 1e-9 of A at M = 2000).
-double alias_factor(double r) {
+// The sampling's factor of the model, A(f) in m(f) = C_T (2 pi / V)^(-2/3) f^(-5/3) A(f):
+//   point:         A(f) = sum_{m in Z} |G(f + m f_s)|^2 |1 + m r|^(-5/3),  r = f_s / f >= 2
+//   anti-aliased:  A(f) = |G(f)|^2
+// (G the filter, 1 without one). The folded sum takes m = +-1 .. M exactly and the rest by the
+// integral of 2 (m r)^(-5/3) from M + 1/2 (midpoint rule: its error is below 1e-9 of A at M =
+// 2000), times |G((M + 1/2) f_s)|^2 with a filter (that tail is then below 1e-7 of A).
+double sampling_factor(double f, double fs, const Sampling& sampling) {
+  if (sampling.kind == SamplingKind::anti_aliased) return sampling.filter_gain2(f);
   constexpr int kTerms = 2000;
-  double a = 1;
+  const double r = fs / f;
+  double a = sampling.filter_gain2(f);
   for (int m = kTerms; m >= 1; --m) {  // small terms first
-    a += std::pow(m * r + 1, -5.0 / 3) + std::pow(m * r - 1, -5.0 / 3);
+    a += std::pow(m * r + 1, -5.0 / 3) * sampling.filter_gain2(f + m * fs) +
+         std::pow(m * r - 1, -5.0 / 3) * sampling.filter_gain2(m * fs - f);
   }
-  a += 2 * std::pow(r, -5.0 / 3) * 1.5 * std::pow(kTerms + 0.5, -2.0 / 3);
+  a += 2 * std::pow(r, -5.0 / 3) * 1.5 * std::pow(kTerms + 0.5, -2.0 / 3) *
+       sampling.filter_gain2((kTerms + 0.5) * fs);
   return a;
 }
 
@@ -89,8 +96,19 @@ EdrEstimate estimate(std::string method, std::span<const double> x, Quantity sam
                     o.min_wavelength_m, o.max_wavelength_m));
   }
   check_samples(sample_quantity, x, "EDR: ");
+  const double fs = 1 / h;
+  const Sampling& sampling = o.sampling;
+  if (sampling.kind == SamplingKind::anti_aliased && sampling.filter &&
+      !(sampling.filter->corner_hz < 0.5 * fs)) {
+    throw InputError(fmt::format(
+        "EDR: sampling '{}': the filter's corner {} Hz is not below the Nyquist frequency {} Hz "
+        "at h = {} s, so it does not anti-alias the record; for a record filtered so and then "
+        "sampled say 'point, {}' (the folded spectrum of the filtered signal)",
+        sampling.text(), sampling.filter->corner_hz, 0.5 * fs, h, sampling.filter->text()));
+  }
   EdrEstimate out;
   out.method = std::move(method);
+  out.sampling = sampling.text();
   const auto n = static_cast<std::size_t>(std::llround(o.window_s / h));
   out.window_samples = n;
   out.window_s = static_cast<double>(n) * h;
@@ -102,9 +120,11 @@ EdrEstimate estimate(std::string method, std::span<const double> x, Quantity sam
         x.size(), static_cast<double>(x.size()) * h, h, o.window_s, n));
   }
   const double V_mps = V * kM;
-  const double fs = 1 / h;
   out.band_low_hz = V_mps / o.max_wavelength_m;
   out.band_high_hz = std::min(V_mps / o.min_wavelength_m, 0.8 * 0.5 * fs);
+  // Above a filter's corner the fit would rest on its roll-off, i.e. on how exactly the filter is
+  // known, and divide the record's noise by a small |G|^2: the band stops at the corner.
+  if (sampling.filter) out.band_high_hz = std::min(out.band_high_hz, sampling.filter->corner_hz);
   // Ordinates f_j = j / (n h) in the band, and the model with eps^(2/3) = 1 there, (m/s)^2/Hz.
   std::vector<std::size_t> bins;
   std::vector<double> model;
@@ -114,18 +134,19 @@ EdrEstimate estimate(std::string method, std::span<const double> x, Quantity sam
     if (f < out.band_low_hz || f > out.band_high_hz) continue;
     bins.push_back(j);
     model.push_back(CT * std::pow(2 * kPi / V_mps, -2.0 / 3) * std::pow(f, -5.0 / 3) *
-                    alias_factor(fs / f) * gain2(f));
+                    sampling_factor(f, fs, sampling) * gain2(f));
   }
   out.ordinates = bins.size();
   if (bins.size() < 8) {
-    throw InputError(
-        fmt::format("EDR: the inertial-range band {:.4g} .. {:.4g} Hz (wavelengths {} .. {} m at "
-                    "{} ft/s) holds "
-                    "{} periodogram ordinate(s) of a {} s window at h = {} s; it needs at least 8: "
-                    "use a longer "
-                    "window or a smaller time step",
-                    out.band_low_hz, out.band_high_hz, o.max_wavelength_m, o.min_wavelength_m, V,
-                    bins.size(), out.window_s, h));
+    throw InputError(fmt::format(
+        "EDR: the inertial-range band {:.4g} .. {:.4g} Hz (wavelengths {} .. {} m at "
+        "{} ft/s{}) holds {} periodogram ordinate(s) of a {} s window at h = {} s; it needs at "
+        "least 8: use a longer window or a smaller time step",
+        out.band_low_hz, out.band_high_hz, o.max_wavelength_m, o.min_wavelength_m, V,
+        sampling.filter
+            ? fmt::format(", up to the filter's corner {} Hz", sampling.filter->corner_hz)
+            : std::string(),
+        bins.size(), out.window_s, h));
   }
   for (std::size_t start = 0; start + n <= x.size(); start += n) {
     const PsdEstimate p = welch_psd(x.subspan(start, n), h, n);  // one Hann segment

@@ -105,6 +105,8 @@ constexpr std::array kQuantities = {
     false, "CS-25.341 tabulates the gust velocities to 60,000 ft"},
   QuantityInfo{Quantity::angular_frequency, "angular frequency omega", "rad/s", 0, 1e12, false,
     "0 (steady) to far above any sampled motion (pi/h <= 3.2e5 rad/s); H(j omega) stays finite"},
+  QuantityInfo{Quantity::filter_order, "filter order", "", 1, 16, true,
+    "recorders' anti-alias filters are of order 2-8; order 16 falls 96 dB an octave"},
 };
 // clang-format on
 

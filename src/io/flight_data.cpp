@@ -20,8 +20,8 @@ namespace gustload {
 namespace {
 
 // The directives a flight-data file may carry.
-constexpr std::string_view kKnownDirectives[] = {"acceleration", "acceleration positive",
-                                                 "stations", "source", "condition"};
+constexpr std::string_view kKnownDirectives[] = {
+    "acceleration", "acceleration positive", "stations", "source", "condition", "sampling"};
 
 // The time column's factor to seconds.
 double time_unit_factor(const RecordReader& csv, std::size_t t_col) {
@@ -178,6 +178,7 @@ FlightRecord read_flight_data(const std::string& path, const std::vector<FlightC
     value.scale *= sign;
     if (rec.total) value.offset = -sign * level_reading_g;
   }
+  rec.sampling = record_sampling(csv);
   rec.warnings = csv.unknown_directive_warnings(kKnownDirectives);
   rec.labelled_synthetic = csv.metadata_mentions("SYNTHETIC");
   ResampledRecord resampled = read_resampled(csv, spec);

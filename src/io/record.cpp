@@ -140,6 +140,24 @@ std::vector<std::string> RecordReader::unknown_directive_warnings(
   return out;
 }
 
+std::optional<Sampling> record_sampling(const RecordReader& record) {
+  if (const RecordDirective* d = record.find_directive("sampling")) {
+    return parse_sampling(
+        d->value,
+        fmt::format("{}, directive 'sampling: {}': ", record.directive_location(*d), d->value));
+  }
+  constexpr std::string_view kKey[] = {"sampling"};
+  for (const auto& d : record.directives()) {
+    if (!did_you_mean(d.key, kKey).empty()) {
+      throw InputError(fmt::format(
+          "{}: directive '{}: {}': did you mean 'sampling'? (how the record was sampled: "
+          "'point' or 'anti-aliased', optionally ', butterworth:ORDER,CORNER_HZ')",
+          record.directive_location(d), d.key, d.value));
+    }
+  }
+  return std::nullopt;
+}
+
 std::unique_ptr<RecordReader> open_record(const std::string& path) {
   // By content: a NetCDF signature; a .nc name that is not NetCDF gets the NetCDF reader's error.
   const std::string extension = ascii_lower(std::filesystem::path(path).extension().string());

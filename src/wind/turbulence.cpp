@@ -58,13 +58,13 @@ TurbulenceSpec TurbulenceSpec::make(TurbulenceForm form, double sigma_ftps, doub
     throw InputError(
         fmt::format("turbulence: the scale L_w = {} ft must be finite and > 0", scale_ft));
   }
-  return {form, sigma_ftps, scale_ft};
+  return {form, sigma_ftps, scale_ft, false};
 }
 
 std::string TurbulenceSpec::label() const {
-  return fmt::format("{} (sigma_w = {} ft/s, L_w = {} ft)",
-                     form == TurbulenceForm::dryden ? "Dryden" : "von Karman", sigma_ftps,
-                     scale_ft);
+  return fmt::format("{} (sigma_w = {} ft/s, L_w = {} ft{})",
+                     form == TurbulenceForm::dryden ? "Dryden" : "von Karman", sigma_ftps, scale_ft,
+                     band_limited ? ", band-limited at the Nyquist frequency" : "");
 }
 
 double spatial_psd(const TurbulenceSpec& s, double Omega) {
@@ -97,6 +97,7 @@ double autocorrelation(const TurbulenceSpec& s, double xi) {
 
 double sampled_psd(const TurbulenceSpec& s, double V, double h, double f_hz) {
   check_flight(V, h);
+  if (s.band_limited) return 2 * kPi * temporal_psd(s, 2 * kPi * f_hz, V);
   const auto lags =
       static_cast<std::size_t>(std::ceil(kCorrelationSpanScales * s.scale_ft / (V * h)));
   double sum = autocorrelation(s, 0.0);
@@ -110,6 +111,15 @@ double sampled_psd(const TurbulenceSpec& s, double V, double h, double f_hz) {
 // All of the generator that does not depend on the seed (turbulence_embedding.hpp).
 std::vector<double> detail::embedding_amplitudes(const TurbulenceSpec& s, double V, double h,
                                                  std::size_t M) {
+  if (s.band_limited) {  // lambda_j = S(f_j) / (2h), S(f) = 2 pi Phi_w(2 pi f) one-sided in Hz
+    std::vector<double> amplitude(M);
+    const double inv_m = 1.0 / static_cast<double>(M);
+    for (std::size_t j = 0; j < M; ++j) {
+      const double f = static_cast<double>(std::min(j, M - j)) * inv_m / h;
+      amplitude[j] = std::sqrt(kPi * temporal_psd(s, 2 * kPi * f, V) / h * inv_m);
+    }
+    return amplitude;
+  }
   // Circulant embedding: c_j = R(min(j, M - j) h V), eigenvalues lambda = DFT(c) must be >= 0.
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> c, lambda;
@@ -155,6 +165,7 @@ namespace {
 struct EmbeddingKey {
   TurbulenceForm form;
   double sigma_ftps, scale_ft, V, h;
+  bool band_limited;
   std::size_t initial_size;
   bool operator==(const EmbeddingKey&) const = default;
 };
@@ -179,7 +190,7 @@ Amplitudes cached_amplitudes(const TurbulenceSpec& s, double V, double h, std::s
   const auto compute = [&] {
     return std::make_shared<const std::vector<double>>(detail::embedding_amplitudes(s, V, h, M));
   };
-  const EmbeddingKey key{s.form, s.sigma_ftps, s.scale_ft, V, h, M};
+  const EmbeddingKey key{s.form, s.sigma_ftps, s.scale_ft, V, h, s.band_limited, M};
   EmbeddingCache& cache = embedding_cache();
   std::promise<Amplitudes> promise;
   {

@@ -203,7 +203,24 @@ WindKind parse_turbulence(std::string_view spec, std::string_view args, Turbulen
   constexpr std::array params{Parameter{"sigma", "sigma_w [ft/s]", Quantity::turbulence_sigma},
                               Parameter{"L", "scale L_w [ft]", Quantity::turbulence_scale}};
   Values<2> v{};
+  bool band_limited = false;
   if (keyword_form(args)) {
+    // sampling=point|anti-aliased (the one word-valued keyword) taken out before the numbers.
+    std::string numbers;
+    bool sampling_given = false;
+    for (std::string_view item : split(args, ',')) {
+      const std::size_t eq = item.find('=');
+      if (eq != std::string_view::npos && ascii_lower(trim(item.substr(0, eq))) == "sampling") {
+        if (sampling_given) bad_spec(spec, "parameter 'sampling' given twice");
+        sampling_given = true;
+        band_limited =
+            parse_sampling_kind(item.substr(eq + 1), fmt::format("wind spec '{}': ", spec)) ==
+            SamplingKind::anti_aliased;
+        continue;
+      }
+      numbers += fmt::format("{}{}", numbers.empty() ? "" : ",", item);
+    }
+    args = numbers;
     // sigma=S,L=L or edr=E,L=L (EDR in m^(2/3)/s, converted by sigma_w^2 = K eps^(2/3) L^(2/3),
     // edr.hpp; the same relation for Dryden).
     constexpr double kNotGiven = -1;
@@ -226,7 +243,9 @@ WindKind parse_turbulence(std::string_view spec, std::string_view args, Turbulen
   } else {
     positional_values(spec, args, params, 0, 2, v);
   }
-  return TurbulenceWind{TurbulenceSpec::make(form, v[0], v[1])};
+  TurbulenceSpec t = TurbulenceSpec::make(form, v[0], v[1]);
+  t.band_limited = band_limited;
+  return TurbulenceWind{t};
 }
 
 // Time of sample k, with a tolerance so that t = T "on the grid" counts as reached.
@@ -242,6 +261,7 @@ WindSeries sampled(const WindSpec& spec, const WindContext& c, double natural_s,
   WindSeries out;
   out.dt_s = c.dt_s;
   out.description = spec.text;
+  out.sampling = Sampling{SamplingKind::point, std::nullopt};  // the values at the instants
   const std::size_t n = synthetic_samples(spec, c, natural_s);
   out.wg_ftps.resize(n);
   for (std::size_t k = 0; k < n; ++k) out.wg_ftps[k] = w(static_cast<double>(k) * c.dt_s);
@@ -417,6 +437,9 @@ WindSeries make_wind(const WindSpec& spec, const WindContext& c) {
       WindSeries out;
       out.dt_s = h;
       out.description = fmt::format("{} (seed {})", spec.text, c.seed);
+      out.sampling =
+          Sampling{w.turbulence.band_limited ? SamplingKind::anti_aliased : SamplingKind::point,
+                   std::nullopt};
       out.wg_ftps =
           generate_turbulence(w.turbulence, V, h, synthetic_samples(spec, c, natural), c.seed);
       return out;
@@ -464,6 +487,7 @@ WindSeries make_wind(std::string_view spec, const WindContext& context) {
 std::string wind_csv_header(const WindSeries& wind, std::optional<double> true_airspeed_ftps) {
   std::string out = fmt::format("# gustload wind: {}\n", one_line(wind.description));
   out += "# wg positive: down\n";
+  if (wind.sampling) out += fmt::format("# sampling: {}\n", wind.sampling->text());
   if (true_airspeed_ftps) out += fmt::format("# true airspeed: {} ft/s\n", *true_airspeed_ftps);
   out += fmt::format("# sample interval: {} s\n", wind.dt_s);
   out += "t [s],wg [ft/s]\n";

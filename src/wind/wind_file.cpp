@@ -20,6 +20,7 @@ namespace {
 // The directives a wind file may carry: the sign, and what `gustload wind` writes.
 constexpr std::string_view kKnownDirectives[] = {
     "wg positive", "gustload wind", "true airspeed", "sample interval", "condition", "source",
+    "sampling",
     // written by derive-wind (derive_wind.hpp)
     "gustload derive-wind", "formula", "channels", "interpolated", "vane offset",
     "mean true airspeed"};
@@ -179,6 +180,7 @@ WindSeries read_wind_file(const std::string& path, const WindContext& context) {
           csv.directive_location(*d), d->value, range_text(Quantity::true_airspeed)));
     }
   }
+  out.sampling = record_sampling(csv);
   out.warnings = csv.unknown_directive_warnings(kKnownDirectives);
   out.labelled_synthetic = csv.metadata_mentions("SYNTHETIC");
   truncate_to_duration(out, path, context);

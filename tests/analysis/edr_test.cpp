@@ -109,6 +109,15 @@ std::vector<double> von_karman_record(double edr, double L_ft, double V, double 
   return generate_turbulence(s, V, h, static_cast<std::size_t>(T / h), seed);
 }
 
+// von_karman_record's samples are point samples of the field (turbulence.hpp): the estimates
+// below fit the point (folded) sampling model, which EdrOptions' default (anti-aliased, what
+// recorders deliver) is not; edr_sampling_test.cpp tests both models on records of both kinds.
+EdrOptions point_sampled() {
+  EdrOptions o;
+  o.sampling.kind = SamplingKind::point;
+  return o;
+}
+
 void add_noise(std::vector<double>& x, double rms, std::uint64_t seed) {
   NormalGenerator g(seed);
   for (auto& v : x) v += rms * g();
@@ -124,7 +133,7 @@ TEST(EdrFromWind, RecoversAKnownEdrAcrossEdrScaleAndAirspeed) {
     for (double L : {1000.0, 2500.0, 5000.0}) {
       for (double edr : {0.1, 0.3, 0.6}) {
         std::vector<double> w = von_karman_record(edr, L, V, h, 1200, 17);
-        const EdrEstimate e = edr_from_wind(w, h, 0, V);
+        const EdrEstimate e = edr_from_wind(w, h, 0, V, point_sampled());
         const Stats s = ratio_stats(e, edr);
         EXPECT_NEAR(s.mean, 1.0, 0.03) << "V " << V << " L " << L << " edr " << edr;
         EXPECT_LT(s.sd, 0.12) << "V " << V << " L " << L << " edr " << edr;
@@ -148,7 +157,8 @@ TEST(EdrFromAcceleration, RecoversTheEdrOfTheWindThroughTheModel) {
         const std::vector<double> w =
             von_karman_record(edr, 2500, p.true_airspeed_ftps, h, 1200, 5);
         const std::vector<double> dn = simulate(m, w, std::vector<double>{d})[0];
-        const EdrEstimate e = edr_from_acceleration(dn, h, 0, p.true_airspeed_ftps, m, d);
+        const EdrEstimate e =
+            edr_from_acceleration(dn, h, 0, p.true_airspeed_ftps, m, d, point_sampled());
         const Stats s = ratio_stats(e, edr);
         EXPECT_EQ(e.method, "acceleration");
         EXPECT_NEAR(s.mean, 1.0, 0.03) << spec.label() << " d " << d << " edr " << edr;
@@ -239,7 +249,7 @@ TEST(EdrAccuracy, BiasAndScatterPerWindowLength) {
         std::uint64_t noise_seed = 5000;
         for (const Record& r : records) {
           if (r.edr != edr) continue;
-          EdrOptions o;
+          EdrOptions o = point_sampled();
           o.window_s = T;
           o.noise_floor = c.floor;
           std::vector<double> x = c.method == "wind" ? r.wind : r.dn;

@@ -76,7 +76,9 @@ struct DerivedWind {
   std::vector<double> t_s;      ///< time at the c.g., s, strictly increasing
   std::vector<double> wg_ftps;  ///< w_g, positive DOWN
   /// The header of the wind file, in order: the formula, the channels and their units, which
-  /// channels were interpolated, the vane offset, the mean airspeed, "wg positive: down".
+  /// channels were interpolated, the vane offset, the mean airspeed, "sampling" (the recorder
+  /// file's '# sampling:' directive, else "anti-aliased": a recorder's channels are filtered
+  /// before sampling, and the wind, a sum of them, is sampled as they are), "wg positive: down".
   std::vector<std::pair<std::string, std::string>> directives;
   std::vector<std::string> interpolated;  ///< the channels (keys) interpolated
   std::string fastest;                    ///< the channel whose times the wind has

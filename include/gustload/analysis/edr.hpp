@@ -25,10 +25,18 @@
 //      from in-situ aircraft measurements", J. Aircraft 32(1), 1995);
 //   3. over the inertial-range band, wavelengths from max_wavelength_m (200 m: within 1 % of the
 //      -5/3 asymptote for L_w >= 300 m) down to min_wavelength_m (20 m), capped at 0.8 of the
-//      Nyquist frequency, with f = V / lambda (Taylor's frozen field, V the true airspeed), the
-//      model of the sampled spectrum with eps^(2/3) = 1 is
-//        m(f) = C_T (2 pi / V)^(-2/3) f^(-5/3) A(f),  A(f) = sum_{m in Z} |1 + m f_s / f|^(-5/3)
-//      (A: the aliasing of the -5/3 law by sampling at f_s = 1/h, summed exactly);
+//      Nyquist frequency and at a filter's corner, with f = V / lambda (Taylor's frozen field, V
+//      the true airspeed), the model of the sampled wind spectrum with eps^(2/3) = 1 is
+//        m(f) = C_T (2 pi / V)^(-2/3) f^(-5/3) A(f)
+//      with A the record's sampling (sampling.hpp; f_s = 1/h, G the optional filter):
+//        point:         A(f) = sum_{m in Z} |G(f + m f_s)|^2 |1 + m f_s / f|^(-5/3)
+//                       (the -5/3 law folded by sampling, summed exactly; G = 1: today's model)
+//        anti-aliased:  A(f) = |G(f)|^2          (the spectrum cut at the Nyquist frequency)
+//      For an accelerometer record the model is |H|^2 m(f): the recorded loads are the discrete
+//      model's response to the wind samples, which carry the record's sampling. The default is
+//      anti-aliased: flight data recorders and research-aircraft products filter before they
+//      sample (docs/turbulence.md); a point model fitted to an anti-aliased record reads low
+//      (and the reverse high) by the folded power of the band's top, ~5 % at h = 0.02 s.
 //   4. maximum likelihood under the periodogram's exponential law (Whittle):
 //        eps^(2/3) = mean_j (P_j / m(f_j)),   EDR = sqrt(eps^(2/3));
 //      with noise_floor, the two-parameter Whittle fit of P_j ~ eps^(2/3) m(f_j) + N (N >= 0, white
@@ -45,6 +53,7 @@
 #include <string>
 #include <vector>
 
+#include "gustload/base/sampling.hpp"
 #include "gustload/model/triangle_hold.hpp"
 #include "gustload/wind/turbulence.hpp"
 
@@ -62,6 +71,9 @@ struct EdrOptions {
   /// Fit a white noise floor N of the record along with eps^(2/3): P_j ~ eps^(2/3) m(f_j) + N
   /// (the record's own unit: for an accelerometer the noise is white in g, not in wind).
   bool noise_floor = false;
+  /// How the record was sampled (default anti-aliased, no filter). InputError from the estimate
+  /// for an anti-aliased record whose filter corner is not below the Nyquist frequency.
+  Sampling sampling;
 };
 
 struct EdrWindow {
@@ -82,6 +94,7 @@ struct EdrEstimate {
   double band_low_hz = 0, band_high_hz = 0;  ///< the fitted band
   std::size_t ordinates = 0;                 ///< periodogram ordinates per window in the band
   bool noise_floor = false;                  ///< fitted with a noise floor
+  std::string sampling;                      ///< the sampling model fitted (Sampling::text)
 };
 
 /// From a vertical-wind record w_g [ft/s] at t_k = t0 + k h flown at true airspeed V [ft/s].

@@ -74,6 +74,7 @@ enum class Quantity {
   alleviation_factor,   ///< F_g, the flight profile alleviation factor of CS-25.341(a)(6)
   operating_altitude,   ///< Z_mo, maximum operating altitude (CS-25.1527), ft
   angular_frequency,    ///< omega of a frequency response, rad/s
+  filter_order,         ///< order N of a record's Butterworth filter (sampling.hpp), count
 };
 // clang-format on
 

@@ -9,16 +9,19 @@
 //                                   1 g upward, which is removed (Delta n = n - 1 for positive up,
 //                                   n + 1 for positive down)
 //   # acceleration positive: down   (default, the paper's convention for Delta n) or up (flipped)
+//   # sampling: anti-aliased        how the recorder sampled (sampling.hpp; the EDR model)
 // clang-format on
 // Samples are resampled piecewise-linearly onto the grid t_j = origin + j h (as the wind is), so
 // model and flight data are compared sample by sample.
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "gustload/base/sampling.hpp"
 #include "gustload/model/aircraft.hpp"
 
 namespace gustload {
@@ -50,6 +53,7 @@ struct FlightRecord {
   double first_time_s = 0, last_time_s = 0;  ///< span of the file's time stamps (after the offset)
   std::vector<std::string> warnings;         ///< non-fatal findings (unknown directives)
   bool labelled_synthetic = false;           ///< the file's comments say SYNTHETIC (not measured)
+  std::optional<Sampling> sampling;          ///< its '# sampling:' directive (record_sampling)
 };
 
 /// "STATION=COLUMN" (e.g. "fwd=nz_fwd"): the station by name or d in ft (Aircraft::station_ft)

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "gustload/base/quantity.hpp"
+#include "gustload/base/sampling.hpp"
 
 namespace gustload {
 
@@ -97,6 +98,11 @@ class RecordReader {
   std::vector<std::string> unknown_directive_warnings(
       std::span<const std::string_view> known) const;
 };
+
+/// The record's '# sampling: KIND[, FILTER]' directive (sampling.hpp), nullopt without one.
+/// InputError naming the file and line for a value that does not read, and for a directive whose
+/// key is a near miss of 'sampling' (a misspelt one would silently change the EDR model).
+std::optional<Sampling> record_sampling(const RecordReader& record);
 
 /// Opens a record file by its format: NetCDF (classic or netCDF-4, recognised by its first bytes,
 /// netcdf_record.hpp) or CSV (everything else, csv.hpp). InputError for a missing file, a

@@ -23,6 +23,14 @@
 // portable generator (splitmix64 + xoshiro256**, Box-Muller) so a seed gives the same field on
 // every platform.
 //
+// Band-limited (spec.band_limited, as a recorder with an anti-alias filter delivers a record):
+// the same FFT synthesis with the eigenvalues replaced by the continuous spectrum at the
+// embedding's frequencies, lambda_j = S(f_j) / (2h) for f_j = min(j, M - j) / (M h) <= 1/(2h), S
+// the one-sided spectrum in Hz: a frequency-domain synthesis (Gaussian amplitudes, uniform phases)
+// of the spectrum cut at the Nyquist frequency, nothing folded. Its covariance is the band-limited
+// one, R_N(tau) = int_0^(1/2h) S(f) cos(2 pi f tau) df, wrapped with period M h (M >= 2n, and
+// the correlation span where cheap, as below); its variance is sigma^2 less the power above 1/(2h).
+//
 // Embedding size M (a power of two): any M >= 2(n - 1) whose circulant is nonnegative-definite
 // gives n samples of exactly the covariance R. M covers the record, and also the correlation span
 // 2 x 60 L / (V h) (there the eigenvalues are the sampled spectrum, positive) when that costs at
@@ -48,6 +56,9 @@ struct TurbulenceSpec {
   TurbulenceForm form = TurbulenceForm::von_karman;
   double sigma_ftps = 0;  ///< sigma_w, rms vertical gust velocity
   double scale_ft = 0;    ///< L_w (e.g. 1750 ft at and above 2000 ft altitude)
+  /// Sampled anti-aliased: the record's spectrum is the continuous one cut at the Nyquist
+  /// frequency 1/(2h) (the `sampling=anti-aliased` of a wind spec), not the folded one.
+  bool band_limited = false;
   /// Validated constructor: InputError unless sigma >= 0 and L > 0, both finite.
   static TurbulenceSpec make(TurbulenceForm form, double sigma_ftps, double scale_ft);
   std::string label() const;  ///< "von Karman (sigma_w = 5 ft/s, L_w = 1750 ft)"
@@ -80,7 +91,8 @@ double autocorrelation(const TurbulenceSpec& spec, double separation_ft);
 
 /// One-sided PSD of the sampled sequence w(k h), (ft/s)^2/Hz, at 0 <= f <= 1/(2h): the aliased
 /// continuous spectrum, computed from the autocorrelation sum (R decays exponentially for both
-/// forms; the sum stops at 60 L, where |R| < 1e-20 sigma^2).
+/// forms; the sum stops at 60 L, where |R| < 1e-20 sigma^2); for a band-limited spec the
+/// continuous spectrum 2 pi Phi_w(2 pi f) itself.
 double sampled_psd(const TurbulenceSpec& spec, double true_airspeed_ftps, double dt_s, double f_hz);
 
 /// Largest embedding that also covers the correlation span (2^20 frequencies, ~56 MiB at the peak).

@@ -16,6 +16,10 @@
 //   vonkarman:SIGMA,L       vonkarman:sigma=6,L=2500    von Karman vertical turbulence
 //                           vonkarman:edr=0.3,L=2500    ... of EDR 0.3 m^(2/3)/s (edr.hpp: sigma_w^2
 //                                                       = 1.2544 eps^(2/3) L^(2/3) in SI; dryden too)
+//                           vonkarman:edr=0.3,L=2500,sampling=anti-aliased
+//                                                       ... band-limited at the Nyquist frequency
+//                                                       (turbulence.hpp); sampling=point (default):
+//                                                       point samples of the field, aliased
 //   file:PATH                                           a wind record file (t [s] or x [ft]/[m],
 //                                                       wg [ft/s] or [m/s]), resampled to h by
 //                                                       piecewise-linear interpolation (the triangle
@@ -35,6 +39,7 @@
 #include <vector>
 
 #include "gustload/base/quantity.hpp"
+#include "gustload/base/sampling.hpp"
 #include "gustload/wind/turbulence.hpp"
 
 namespace gustload {
@@ -95,6 +100,9 @@ struct WindSeries {
   std::vector<std::pair<std::string, std::string>> directives;
   std::vector<std::string> warnings;
   bool labelled_synthetic = false;  ///< a file whose comments say SYNTHETIC (not measured)
+  /// How the record was sampled (sampling.hpp), when known: a synthetic wind's (point, or
+  /// anti-aliased for a band-limited turbulence spec), a file's '# sampling:' directive.
+  std::optional<Sampling> sampling;
   double time_s(std::size_t k) const { return t0_s + static_cast<double>(k) * dt_s; }
   /// The airspeed a file was made at, read from its "# true airspeed: V ft/s" directive.
   std::optional<double> recorded_airspeed_ftps() const;
@@ -143,9 +151,9 @@ WindSeries read_wind_file(const std::string& path, const WindContext& context);
 /// Number of samples of duration_s at dt_s (floor(T/h) + 1), InputError beyond kMaxWindSamples.
 std::size_t wind_sample_count(std::string_view what, double duration_s, double dt_s);
 
-/// The wind as CSV text: '#' directives (the description, "wg positive: down", "true airspeed"
-/// when given), the header "t [s],wg [ft/s]", then one row per sample with times and values in
-/// shortest round-trip form (they read back bit for bit).
+/// The wind as CSV text: '#' directives (the description, "wg positive: down", "sampling" when
+/// known, "true airspeed" when given), the header "t [s],wg [ft/s]", then one row per sample with
+/// times and values in shortest round-trip form (they read back bit for bit).
 std::string wind_csv(const WindSeries& wind, std::optional<double> true_airspeed_ftps = {});
 /// wind_csv in parts, for writing a long wind as it is formatted: the directives and the header,
 /// and the rows of samples first .. first + count - 1 (clamped to the wind) appended to out.
