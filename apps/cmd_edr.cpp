@@ -27,13 +27,35 @@ struct EdrCliOptions {
   double max_gap_s = WindContext{}.max_gap_s;
   double window_s = EdrOptions{}.window_s;
   bool noise_floor = EdrOptions{}.noise_floor;
+  std::string sampling;  ///< --sampling: empty for the record's own, else the default
+  std::string filter;    ///< --filter
   std::string out;
 };
+
+// The sampling model fitted: --sampling and --filter each override the record's '# sampling:'
+// directive (a synthetic wind's own sampling), which overrides EdrOptions' default. `source` says
+// where the model came from, for the text output.
+Sampling resolve_sampling(const EdrCliOptions& o, const std::optional<Sampling>& record,
+                          std::string& source) {
+  Sampling s = record.value_or(EdrOptions{}.sampling);
+  source = record ? "the record's" : "the default: recorders filter before they sample";
+  if (!o.sampling.empty()) {
+    s.kind = for_option("--sampling", [&] { return parse_sampling_kind(o.sampling); });
+  }
+  if (!o.filter.empty()) {
+    s.filter = for_option("--filter", [&] { return parse_sampling_filter(o.filter); });
+  }
+  if (!o.sampling.empty() || !o.filter.empty()) {
+    source = record ? fmt::format("set by the options; the record says '{}'", record->text())
+                    : "set by the options";
+  }
+  return s;
+}
 
 // From the wind: h is --dt, else a file's own sample interval (resampling a record onto another
 // grid smooths it, which biases the spectrum), else WindContext's default.
 EdrEstimate from_wind(const Context& ctx, const EdrCliOptions& o, const FlightPoint& point,
-                      const EdrOptions& eo) {
+                      EdrOptions eo, std::string& source) {
   const WindSpec spec = for_option("--wind", [&] { return WindSpec::parse(o.wind); });
   WindContext wc;
   wc.true_airspeed_ftps = point.true_airspeed_ftps;
@@ -56,13 +78,14 @@ EdrEstimate from_wind(const Context& ctx, const EdrCliOptions& o, const FlightPo
   const WindSeries w = make_wind(spec, wc);
   ctx.warn(w.warnings);
   if (auto m = airspeed_mismatch_warning(w, point)) ctx.warn(*m);
+  eo.sampling = resolve_sampling(o, w.sampling, source);
   return edr_from_wind(w.wg_ftps, w.dt_s, w.t0_s, point.true_airspeed_ftps, eo);
 }
 
 // From an accelerometer record through one model; `through` names the model and the station (the
 // estimate depends on both: the record's spectrum is divided by that model's |H|^2 there).
 EdrEstimate from_acceleration(const Context& ctx, const EdrCliOptions& o, const FlightPoint& point,
-                              const EdrOptions& eo, std::string& through) {
+                              EdrOptions eo, std::string& through, std::string& source) {
   const std::vector<ModelSpec> specs = o.models.specs(ctx);
   if (specs.size() != 1) {
     throw InputError(fmt::format(
@@ -84,17 +107,20 @@ EdrEstimate from_acceleration(const Context& ctx, const EdrCliOptions& o, const 
   const DiscreteModel model = discretize(point, specs[0], rec.dt_s);
   through = fmt::format(" through {} at {} (d = {} ft, column {})", specs[0].label(),
                         channel.station, channel.station_ft, channel.column);
+  eo.sampling = resolve_sampling(o, rec.sampling, source);
   return edr_from_acceleration(rec.dn_g[0], rec.dt_s, rec.t0_s, point.true_airspeed_ftps, model,
                                channel.station_ft, eo);
 }
 
-std::string edr_text(const FlightPoint& point, const EdrEstimate& e, const std::string& through) {
+std::string edr_text(const FlightPoint& point, const EdrEstimate& e, const std::string& through,
+                     const std::string& source) {
   std::string out = fmt::format(
       "# gustload edr ({}{}): {} {}, V = {} ft/s; EDR = eps^(1/3) in m^(2/3)/s; windows of {} s, "
       "band {:.4g} .. {:.4g} Hz ({} ordinates a window){}\n",
       e.method, through, point.aircraft_name, point.condition_name, point.true_airspeed_ftps,
       e.window_s, e.band_low_hz, e.band_high_hz, e.ordinates,
       e.noise_floor ? ", white noise floor fitted" : "");
+  out += fmt::format("# sampling model: {} ({}; docs/turbulence.md)\n", e.sampling, source);
   TextTable table(TextTable::Units::in_header);
   table.column({"t_start", "s", "{:.8g}", 14})
       .column({"t_end", "s", "{:.8g}", 14})
@@ -130,11 +156,13 @@ void run_edr(const Context& ctx, const EdrCliOptions& o) {
   eo.window_s = o.window_s;
   eo.noise_floor = o.noise_floor;
   std::string through;  // the model and station of the accelerometer method
-  const EdrEstimate e = o.flight.empty() ? from_wind(ctx, o, point, eo)
-                                         : from_acceleration(ctx, o, point, eo, through);
+  std::string source;   // where the sampling model came from
+  const EdrEstimate e = o.flight.empty() ? from_wind(ctx, o, point, eo, source)
+                                         : from_acceleration(ctx, o, point, eo, through, source);
   const std::vector<std::string> inputs =
       o.flight.empty() ? input_files({WindSpec::parse(o.wind)}) : std::vector{o.flight};
-  write_result(ctx, o.out, ctx.json() ? to_json(e, &point) + "\n" : edr_text(point, e, through),
+  write_result(ctx, o.out,
+               ctx.json() ? to_json(e, &point) + "\n" : edr_text(point, e, through, source),
                fmt::format("{} window(s) of {} s, peak EDR {:.4f} m^(2/3)/s ({})", e.windows.size(),
                            e.window_s, e.peak_edr_m23_per_s, icao_category_name(e.peak_category)),
                inputs);
@@ -170,6 +198,13 @@ Command register_edr_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--noise-floor", o->noise_floor,
                 "fit a white sensor-noise floor with the turbulence (removes the noise bias of "
                 "light turbulence; -4 % bias and more scatter without noise: docs/turbulence.md)");
+  cmd->add_option("--sampling", o->sampling,
+                  "how the record was sampled: point (the folded spectrum) or anti-aliased (cut "
+                  "at the Nyquist frequency); overrides the record's '# sampling:' directive "
+                  "(default: the record's, else anti-aliased, docs/turbulence.md)");
+  cmd->add_option("--filter", o->filter,
+                  "the recorder's filter before sampling: butterworth:ORDER,CORNER_HZ or none; "
+                  "overrides the record's (default: the record's, else none)");
   add_out_option(*cmd, o->out, "the table, or JSON with --format json");
   return {cmd, [&ctx, o] { run_edr(ctx, *o); }};
 }

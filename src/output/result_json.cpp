@@ -301,6 +301,7 @@ std::string to_json(const EdrEstimate& e, const FlightPoint* condition, int inde
   }
   out["window_s"] = e.window_s;
   out["noise_floor"] = e.noise_floor;
+  out["sampling"] = e.sampling;
   out["band_hz"] = {e.band_low_hz, e.band_high_hz};
   out["windows"] = std::move(windows);
   out["median_edr_m23_per_s"] = e.median_edr_m23_per_s;
@@ -541,6 +542,7 @@ void write_wind_json(const WindSeries& w, double true_airspeed_ftps, const TextS
   head["dt_s"] = w.dt_s;
   head["t0_s"] = w.t0_s;
   head["true_airspeed_ftps"] = true_airspeed_ftps;
+  if (w.sampling) head["sampling"] = w.sampling->text();
   const std::string text = head.dump();
   sink(std::string_view(text).substr(0, text.size() - 1));  // without the closing brace
   sink(",");

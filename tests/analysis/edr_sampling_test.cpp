@@ -142,7 +142,7 @@ constexpr Condition kConditions[] = {{"R240-09", 0.12, 1200, 271}, {"R191-06", 0
 // mismatched one off by the folded power of the band (stated in the docs).
 TEST(EdrSampling, TheMatchingModelRecoversTheEdrOfIndependentlySynthesisedRecords) {
   const double h = 0.02;
-  const ButterworthFilter g{2, 12};  // 2nd order at 12 Hz: |G|^2 = 0.62 at the band's top
+  const ButterworthFilter g{2, 12};  // 2nd order at 12 Hz: |G|^2 = 0.5-0.6 at the band's top
   const ModelSpec spec = ModelSpec::make(4, 20);
   std::printf(
       "| condition | EDR | L_w | record | model | wind: bias | scatter | SE | "

@@ -12,7 +12,10 @@
 namespace gustload {
 namespace {
 
+using testing::read_file;
 using testing::run_cli;
+using testing::temp_path;
+using testing::write_temp;
 using Json = nlohmann::json;
 
 const std::string kTurbulence =
@@ -214,6 +217,78 @@ TEST(CliEdr, RefusesAmbiguousOrIncompleteInputs) {
   r = run_cli("wind vonkarman:edr=0.3,sigma=2,L=2500");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
+}
+
+TEST(CliEdr, FitsTheRecordsOwnSamplingAndPrintsIt) {
+  // A band-limited spec says so: fitted anti-aliased (its own), 600 s, the mean within 5 % (as
+  // RecoversTheEdrOfASpecifiedWind); forced to the point model it reads low by the folded power
+  // it expects (-6 % measured at R240-09, docs/turbulence.md): below the truth by 3 % at least.
+  const std::string spec =
+      " --condition R240-09 --wind vonkarman:edr=0.3,L=2500,sampling=anti-aliased --duration 600 "
+      "--seed 4 ";
+  const auto own = run_cli("edr --format json" + spec);
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  const Json j = Json::parse(own.out);
+  EXPECT_EQ(j["sampling"], "anti-aliased");
+  EXPECT_NEAR(j["mean_edr_m23_per_s"].get<double>(), 0.3, 0.015);
+  const auto point = run_cli("edr --format json --sampling point" + spec);
+  ASSERT_EQ(point.exit_code, 0) << point.err;
+  const Json p = Json::parse(point.out);
+  EXPECT_EQ(p["sampling"], "point");
+  EXPECT_LT(p["mean_edr_m23_per_s"].get<double>(), 0.97 * j["mean_edr_m23_per_s"].get<double>());
+  const auto text = run_cli("edr --sampling point --filter butterworth:4,30" + spec);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("# sampling model: point, butterworth:4,30 (set by the options; the "
+                          "record says 'anti-aliased'"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(CliEdr, ReadsTheSamplingDirectiveOfAFileAndRefusesATypo) {
+  // gustload wind writes the directive; edr reads it back (the default would be anti-aliased).
+  const std::string w = temp_path("sampled_wind.csv");
+  const auto made = run_cli(
+      "wind vonkarman:edr=0.3,L=2500 --condition R240-09 --duration 60 "
+      "--out " +
+      w);
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  EXPECT_NE(read_file(w).find("\n# sampling: point\n"), std::string::npos);
+  const auto r = run_cli("edr --condition R240-09 --wind file:" + w);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("# sampling model: point (the record's;"), std::string::npos) << r.out;
+  const auto d = run_cli("edr --condition R240-09 --format json --wind file:" +
+                         write_temp(
+                             "no_directive.csv", "t [s],wg [ft/s]\n" + [] {
+                               std::string rows;
+                               for (int k = 0; k < 1000; ++k)
+                                 rows +=
+                                     std::to_string(k * 0.02) + "," + std::to_string(k % 7) + "\n";
+                               return rows;
+                             }()));
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_EQ(Json::parse(d.out)["sampling"], "anti-aliased");  // the default
+  const std::string typo =
+      write_temp("typo_sampling.csv", "# sampling: anti-alaised\nt [s],wg [ft/s]\n0,1\n0.02,2\n");
+  auto bad = run_cli("edr --condition R240-09 --wind file:" + typo);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(typo + ", line 1, directive 'sampling: anti-alaised': sampling "
+                                "'anti-alaised': expected 'point' or 'anti-aliased'"),
+            std::string::npos)
+      << bad.err;
+  const std::string key =
+      write_temp("typo_key.csv", "# samplng: point\nt [s],wg [ft/s]\n0,1\n0.02,2\n");
+  bad = run_cli("edr --condition R240-09 --wind file:" + key);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(key + ", line 1: directive 'samplng: point': did you mean 'sampling'?"),
+            std::string::npos)
+      << bad.err;
+  bad = run_cli("edr --condition R240-09 --wind file:" + w + " --sampling pointy");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--sampling"), std::string::npos) << bad.err;
+  bad = run_cli("edr --condition R240-09 --wind file:" + w +
+                " --sampling anti-aliased --filter butterworth:4,30");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("not below the Nyquist frequency 25 Hz"), std::string::npos) << bad.err;
 }
 
 }  // namespace
