@@ -475,6 +475,7 @@ class EdrEstimate(Result):
     method: str                       # 'wind' or 'acceleration'
     window_s: float
     noise_floor: bool
+    sampling: str                     # the sampling model fitted, e.g. 'anti-aliased'
     band_hz: Array                    # [low, high] of the fitted band
     median_edr_m23_per_s: float
     peak_edr_m23_per_s: float

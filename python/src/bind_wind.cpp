@@ -104,6 +104,13 @@ void bind_wind(py::module_& m) {
       .def_readonly("warnings", &WindSeries::warnings, "non-fatal findings (issued when made)")
       .def_readonly("labelled_synthetic", &WindSeries::labelled_synthetic,
                     "a file whose comments say SYNTHETIC")
+      .def_property_readonly(
+          "sampling",
+          [](const WindSeries& w) {
+            return w.sampling ? std::optional(w.sampling->text()) : std::nullopt;
+          },
+          "how it was sampled ('point', 'anti-aliased, butterworth:4,10'; None when unknown): "
+          "the sampling of edr_from_wind")
       .def_property_readonly("recorded_airspeed_ftps", &WindSeries::recorded_airspeed_ftps,
                              "a file's '# true airspeed' directive, ft/s (None without)")
       .def("__len__", [](const WindSeries& w) { return w.wg_ftps.size(); })

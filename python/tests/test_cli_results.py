@@ -117,8 +117,9 @@ class ToDictIsTheCommandsJson(unittest.TestCase):
         point = gustload.resolve(self.aircraft, "R191-06")
         wind = gustload.make_wind("vonkarman:edr=0.3,L=2500", dt_s=0.02, duration_s=60.0,
                                   true_airspeed_ftps=point.true_airspeed_ftps, seed=3)
+        self.assertEqual(wind.sampling, "point")  # the command fits the wind's own sampling
         r = gustload.edr_from_wind(wind.wg_ftps, wind.dt_s, point.true_airspeed_ftps,
-                                   t0_s=wind.t0_s)
+                                   t0_s=wind.t0_s, sampling=wind.sampling)
         # The command adds the condition it resolved; the function is given its airspeed.
         self.assert_json(printed, r, drop=("condition", "true_airspeed_ftps"))
         self.assertEqual(len(r.edr_m23_per_s), len(printed["windows"]))

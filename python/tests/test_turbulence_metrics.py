@@ -118,7 +118,9 @@ class Edr(unittest.TestCase):
         study = gustload.run_study(B757, condition="R240-09", models=[spec], stations=["cg"],
                                    wind="vonkarman:edr=0.3,L=2500", duration_s=600.0, seed=8)
         V = point.true_airspeed_ftps
-        w = gustload.edr_from_wind(study["wg_ftps"], 0.02, V)
+        # The generator's records are point samples: fitted with the point model (the default,
+        # anti-aliased, is what recorders deliver; test_sampling_models_reach_the_estimator).
+        w = gustload.edr_from_wind(study["wg_ftps"], 0.02, V, sampling="point")
         self.assertEqual(w["method"], "wind")
         self.assertEqual(len(w["windows"]), 60)
         # Consecutive windows of 500 samples (10 s at 0.02 s): first and last sample times.
@@ -126,11 +128,32 @@ class Edr(unittest.TestCase):
                                delta=1e-9)
         self.assertAlmostEqual(w["mean_edr_m23_per_s"], 0.3, delta=0.015)
         a = gustload.edr_from_acceleration(study["loads_g"][0, 0], 0.02, V,
-                                           study["discrete"][0], 0.0)
+                                           study["discrete"][0], 0.0, sampling="point")
         self.assertEqual(a["method"], "acceleration")
         self.assertAlmostEqual(a["mean_edr_m23_per_s"], 0.3, delta=0.015)
         with self.assertRaises(gustload.InputError):
             gustload.edr_from_wind(np.zeros(10), 0.02, V)
+
+    def test_sampling_models_reach_the_estimator(self):
+        # A band-limited record says so (WindSeries.sampling) and is read right with its own
+        # model; the point model reads it ~6 % low (docs/turbulence.md): below 0.97 of the other.
+        V = gustload.resolve(B757, "R240-09").true_airspeed_ftps
+        wind = gustload.make_wind("vonkarman:edr=0.3,L=2500,sampling=anti-aliased", dt_s=0.02,
+                                  duration_s=600.0, true_airspeed_ftps=V, seed=8)
+        self.assertEqual(wind.sampling, "anti-aliased")
+        own = gustload.edr_from_wind(wind.wg_ftps, 0.02, V, sampling=wind.sampling)
+        self.assertEqual(own.sampling, "anti-aliased")
+        self.assertAlmostEqual(own.mean_edr_m23_per_s, 0.3, delta=0.015)
+        self.assertEqual(gustload.edr_from_wind(wind.wg_ftps, 0.02, V).sampling, "anti-aliased")
+        point = gustload.edr_from_wind(wind.wg_ftps, 0.02, V, sampling="point")
+        self.assertLess(point.mean_edr_m23_per_s, 0.97 * own.mean_edr_m23_per_s)
+        filtered = gustload.edr_from_wind(wind.wg_ftps, 0.02, V, sampling="point",
+                                          filter="butterworth:4,20")
+        self.assertEqual(filtered.sampling, "point, butterworth:4,20")
+        with self.assertRaises(gustload.InputError):  # its corner is not below 25 Hz
+            gustload.edr_from_wind(wind.wg_ftps, 0.02, V, filter="butterworth:4,30")
+        with self.assertRaises(gustload.InputError):
+            gustload.edr_from_wind(wind.wg_ftps, 0.02, V, sampling="pointy")
 
 
 if __name__ == "__main__":
