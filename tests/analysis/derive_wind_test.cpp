@@ -272,6 +272,21 @@ TEST(DeriveWind, APitchRateWithoutAVaneOffsetIsNamedAfterTheFile) {
             path + ": the pitch rate q is read but has no effect: the vane offset is 0 ft");
 }
 
+TEST(DeriveWind, TheWindHasTheRecordersSamplingDirective) {
+  // A sum of the recorder's channels is sampled as they are: the directive passes on; a value
+  // that does not read is an error naming the file and line.
+  const std::string rows = "t [s],V [m/s],a [rad],th [rad],vs [m/s]\n0,200,0.05,0.05,0\n"
+                           "0.1,200,0.05,0.05,0\n";
+  DeriveWindRequest q;
+  q.channels = parse_derive_wind_channels({"tas=V", "alpha=a", "theta=th", "hdot=vs"});
+  q.path = write_temp("sampled_rec.csv", "# sampling: point, butterworth:4,10\n" + rows);
+  EXPECT_NE(derived_wind_csv(derive_wind(q)).find("\n# sampling: point, butterworth:4,10\n"),
+            std::string::npos);
+  q.path = write_temp("bad_sampling_rec.csv", "# sampling: sampled\n" + rows);
+  const std::string e = error_of([&] { derive_wind(q); });
+  EXPECT_NE(e.find(q.path + ", line 1, directive 'sampling: sampled'"), std::string::npos) << e;
+}
+
 TEST(DeriveWind, TheHeaderRecordsSourceChannelsFormulaAndInterpolation) {
   const auto path = write_temp("hdr.csv",
                                "t [s],V [m/s],a [rad],th [rad],vs [m/s]\n"
@@ -293,6 +308,8 @@ TEST(DeriveWind, TheHeaderRecordsSourceChannelsFormulaAndInterpolation) {
   EXPECT_NE(text.find("# interpolated: alpha (linearly, onto the times of tas)"), std::string::npos)
       << text;
   EXPECT_NE(text.find("# wg positive: down\nt [s],wg [ft/s]\n0,-0\n"), std::string::npos) << text;
+  // The recorder file says nothing of its sampling: a recorder's (edr.hpp's default).
+  EXPECT_NE(text.find("\n# sampling: anti-aliased\n"), std::string::npos) << text;
   // 200 m/s = 656.17... ft/s exactly converted.
   EXPECT_NE(text.find(fmt::format("# mean true airspeed: {} ft/s", 200 / 0.3048)),
             std::string::npos);
