@@ -59,7 +59,9 @@ void bind_quantity(py::module_& m) {
       .value("operating_altitude", Quantity::operating_altitude,
              "Z_mo, maximum operating altitude, ft")
       .value("angular_frequency", Quantity::angular_frequency,
-             "omega of a frequency response, rad/s");
+             "omega of a frequency response, rad/s")
+      .value("filter_order", Quantity::filter_order,
+             "order N of a record's Butterworth filter (EDR sampling), count");
 
   py::class_<QuantityInfo>(m, "QuantityInfo", "One row of the quantity table.")
       .def_readonly("quantity", &QuantityInfo::quantity)

@@ -234,6 +234,7 @@ TEST(FlightDataCommands, EdrHazardAndCabinReadNetcdfAsTheSameCsv) {
   f.dimensions = {{"time", t.size()}};
   f.variables.push_back({"time", {"time"}, t, NC_DOUBLE, {{"units", "seconds since 2024"}}, {}});
   f.variables.push_back({"wg", {"time"}, wg_ms, NC_DOUBLE, {{"units", "m s-1"}}, {}});
+  f.global_text = {{"gustload_sampling", "point"}};  // the CSV's directive, as NetCDF writes one
   const std::string wind_nc = dir.path("w.nc");
   testing::write_netcdf(wind_nc, f);
   const auto numbers_agree = [](const nlohmann::json& a, const nlohmann::json& b, auto& self,

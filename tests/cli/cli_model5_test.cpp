@@ -215,13 +215,15 @@ TEST(CliModel5, ValidateAndEdrRecoverModelFivesOwnResponse) {
   ASSERT_EQ(three.exit_code, 0) << three.err;
   EXPECT_GT(nlohmann::json::parse(three.out)["rows"][0]["sigma_g"].get<double>(), 1e-3);
 
+  // The loads are the response to the wind's point samples (its '# sampling: point'), which
+  // simulate's output does not state: the same sampling model is given for them.
   const testing::CliResult w = run_cli("--format json edr" + wind);
   const testing::CliResult a =
       run_cli("--format json edr --condition R240-09 --flight " + testing::quoted(record) +
-              " --channel cg=dn_m5_k2_cg --model 5 --kussner 2");
+              " --channel cg=dn_m5_k2_cg --model 5 --kussner 2 --sampling point");
   const testing::CliResult a3 =
       run_cli("--format json edr --condition R240-09 --flight " + testing::quoted(record) +
-              " --channel cg=dn_m5_k2_cg --model 5");
+              " --channel cg=dn_m5_k2_cg --model 5 --sampling point");
   ASSERT_EQ(w.exit_code, 0) << w.err;
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(a3.exit_code, 0) << a3.err;

@@ -30,13 +30,13 @@
 //        m(f) = C_T (2 pi / V)^(-2/3) f^(-5/3) A(f)
 //      with A the record's sampling (sampling.hpp; f_s = 1/h, G the optional filter):
 //        point:         A(f) = sum_{m in Z} |G(f + m f_s)|^2 |1 + m f_s / f|^(-5/3)
-//                       (the -5/3 law folded by sampling, summed exactly; G = 1: today's model)
+//                       (the -5/3 law folded by sampling f_s, summed exactly)
 //        anti-aliased:  A(f) = |G(f)|^2          (the spectrum cut at the Nyquist frequency)
 //      For an accelerometer record the model is |H|^2 m(f): the recorded loads are the discrete
 //      model's response to the wind samples, which carry the record's sampling. The default is
 //      anti-aliased: flight data recorders and research-aircraft products filter before they
 //      sample (docs/turbulence.md); a point model fitted to an anti-aliased record reads low
-//      (and the reverse high) by the folded power of the band's top, ~5 % at h = 0.02 s.
+//      (and the reverse high) by the folded power in the band: 6-8 % at h = 0.02 s.
 //   4. maximum likelihood under the periodogram's exponential law (Whittle):
 //        eps^(2/3) = mean_j (P_j / m(f_j)),   EDR = sqrt(eps^(2/3));
 //      with noise_floor, the two-parameter Whittle fit of P_j ~ eps^(2/3) m(f_j) + N (N >= 0, white
