@@ -61,9 +61,11 @@ void bind_quantity(py::module_& m) {
       .value("angular_frequency", Quantity::angular_frequency,
              "omega of a frequency response, rad/s")
       .value("radar_range", Quantity::radar_range, "distance of a radar cell, ft")
-      .value("scan_angle", Quantity::scan_angle, "azimuth or elevation of a radar cell, deg");
+      .value("scan_angle", Quantity::scan_angle, "azimuth or elevation of a radar cell, deg")
       .value("load_level", Quantity::load_level,
-             "a level of an exceedance count, or its dead band, g");
+             "a level of an exceedance count, or its dead band, g")
+      .value("filter_order", Quantity::filter_order,
+             "order N of a record's Butterworth filter (EDR sampling), count");
 
   py::class_<QuantityInfo>(m, "QuantityInfo", "One row of the quantity table.")
       .def_readonly("quantity", &QuantityInfo::quantity)

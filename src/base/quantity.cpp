@@ -111,6 +111,8 @@ constexpr std::array kQuantities = {
     "an azimuth or elevation is within one turn either way"},
   QuantityInfo{Quantity::load_level, "load level", "g", 0, 100, false,
     "levels y >= 0 are counted at +y (up) and -y (down); a larger load is a unit error"},
+  QuantityInfo{Quantity::filter_order, "filter order", "", 1, 16, true,
+    "recorders' anti-alias filters are of order 2-8; order 16 falls 96 dB an octave"},
 };
 // clang-format on
 

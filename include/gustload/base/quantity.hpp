@@ -77,6 +77,7 @@ enum class Quantity {
   radar_range,          ///< distance of a radar cell from the aircraft, ft
   scan_angle,           ///< azimuth or elevation of a radar cell, deg
   load_level,           ///< a level of an exceedance count, or its dead band, g (>= 0)
+  filter_order,         ///< order N of a record's Butterworth filter (sampling.hpp), count
 };
 // clang-format on
 
