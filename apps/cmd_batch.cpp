@@ -35,6 +35,8 @@ struct BatchOptions {
   double max_gap_s = BatchFilesRequest{}.max_gap_s;
   std::string out;
   bool no_progress = false;
+  bool summary = false;
+  std::vector<double> percentiles = kDefaultSummaryPercentiles;
 };
 
 std::string batch_csv_header(const BatchFilesResult& r) {
@@ -64,6 +66,28 @@ std::string batch_csv_rows(const BatchFilesResult& r, const BatchChunk& chunk) {
                        time_s(st.max_sample), st.min_g, time_s(st.min_sample), st.peak_abs_g(),
                        st.rms_g);
       }
+    }
+  }
+  return text;
+}
+
+// The summary across records as rows of the same table (after the records): record "p50", ...,
+// "max", source "summary of N records", the percentile of peak_abs_dn, min_dn (read downward) and
+// rms_dn, the other columns empty.
+std::string batch_csv_summary_rows(const BatchFilesResult& r, const BatchSummary& summary) {
+  std::string text = fmt::format(
+      "# summary across records: percentiles (Hyndman & Fan type 7, numpy.percentile's default) "
+      "of peak_abs_dn and rms_dn, min_dn read downward (its pP is the (100 - P)th percentile, its "
+      "max the most negative minimum)\n");
+  auto it = std::back_inserter(text);
+  for (const BatchSummaryRow& row : summary.rows) {
+    const ModelSpec& spec = r.models[row.model];
+    const std::string lag = spec.has_lag() ? fmt::format("{}", spec.lag_per_s) : "";
+    for (std::size_t c = 0; c < row.peak_abs_g.size(); ++c) {
+      fmt::format_to(it, "{},summary of {} records,,{},{},{},{},,,,{},,{},{}\n",
+                     summary_column_label(summary, c), row.records, model_number(spec.kind), lag,
+                     csv_field(r.station_names[row.station]), r.stations_ft[row.station],
+                     row.min_g[c], row.peak_abs_g[c], row.rms_g[c]);
     }
   }
   return text;
@@ -119,6 +143,8 @@ void run_batch(const Context& ctx, const BatchOptions& o) {
   require_dt_for_arrays(q, o.dt_given);
   BatchFilesStream stream(ctx.aircraft(), q);
   const BatchFilesResult& setup = stream.setup();
+  std::optional<BatchSummaryBuilder> summary;
+  if (o.summary) summary.emplace(setup, o.percentiles);
   check_size(ctx, ctx.json() ? "the JSON output" : "the CSV output",
              batch_output_bound(setup, q, stream.records(), ctx.json()), kOutputLimitBytes,
              fmt::format("{} records x {} models x {} stations, numbers at up to {:.0f} bytes",
@@ -146,10 +172,16 @@ void run_batch(const Context& ctx, const BatchOptions& o) {
   BatchChunk chunk;
   while (stream.next(chunk)) {
     output.write(ctx.json() ? batch_json_records(setup, chunk) : batch_csv_rows(setup, chunk));
+    if (summary) summary->add(chunk);
     warnings.insert(warnings.end(), chunk.warnings.begin(), chunk.warnings.end());
     bar.update(stream.done(), stream.records());
   }
-  if (ctx.json()) output.write(batch_json_end());
+  if (summary) {
+    const BatchSummary s = summary->summary();
+    output.write(ctx.json() ? batch_json_end(setup, s) : batch_csv_summary_rows(setup, s));
+  } else if (ctx.json()) {
+    output.write(batch_json_end());
+  }
   bar.finish();
   ctx.warn(warnings);
   output.finish(ctx, fmt::format("{} records x {} models x {} stations", stream.records(),
@@ -189,8 +221,20 @@ Command register_batch_command(CLI::App& app, Context& ctx) {
   add_max_gap_option(*cmd, o->max_gap_s);
   add_out_option(*cmd, o->out, "CSV, or JSON with --format json");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar even on a terminal");
-  return {cmd, [&ctx, o, dt] {
+  cmd->add_flag("--summary", o->summary,
+                "after the records, percentiles across them of each model and station's peak, "
+                "min and rms (docs/fleet.md)");
+  CLI::Option* percentiles =
+      cmd->add_option("--percentiles", o->percentiles,
+                      "the summary's percentiles, % (comma-separated; the max is always given)")
+          ->delimiter(',')
+          ->check(quantity_check(Quantity::percentile))
+          ->default_str(fmt::format("{}", fmt::join(kDefaultSummaryPercentiles, ",")));
+  return {cmd, [&ctx, o, dt, percentiles] {
             o->dt_given = dt->count() > 0;
+            if (percentiles->count() > 0 && !o->summary) {
+              throw InputError("--percentiles: it goes with --summary (the summary's columns)");
+            }
             run_batch(ctx, *o);
           }};
 }

@@ -2,10 +2,10 @@
 // CS-25.341(b) continuous-turbulence A-bar and N0 (gust_loads.hpp).
 #include <fmt/format.h>
 
+#include "command_outputs.hpp"
 #include "commands.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/base/text.hpp"
-#include "gustload/io/output_file.hpp"
 #include "gustload/output/figure.hpp"
 #include "gustload/output/report.hpp"
 #include "gustload/output/result_json.hpp"
@@ -66,44 +66,6 @@ Request certification_request(const Context& ctx, const CertificationOptions& o)
 std::string series_label(const ModelSpec& spec, const std::string& station, double d_ft) {
   return paper_model_legend(spec, LegendText::unicode) + ", " + station_legend(station, d_ft);
 }
-
-/// The files of a command: the table (--out, unless stdout) and the figure (--plot FILE, svg, png
-/// or pdf by extension, drawn by gnuplot), checked before the computation (not the same file, not
-/// an input, a known figure format) and committed together.
-class CertificationOutputs {
- public:
-  CertificationOutputs(const Context& ctx, const std::string& out, const std::string& plot)
-      : out_(out), plot_(plot), files_(ctx.with_aircraft({})) {
-    if (!plot.empty()) {
-      figure_format(plot);
-      figure_ = &files_.add(plot);
-    }
-    if (!is_stdout(out)) table_ = &files_.add(out);
-  }
-  bool plot() const { return figure_ != nullptr; }
-  void write_figure(const XYChart& chart) {
-    figure_->write(draw_xy_figure(chart, figure_format(plot_), FigureOptions{}));
-    curves_ = chart.series.size();
-  }
-  /// Writes the table, commits the files, confirms them; the table to stdout without --out.
-  void finish(const Context& ctx, std::string_view table, std::string_view summary) {
-    if (table_ != nullptr) table_->write(table);
-    files_.commit();
-    if (figure_ != nullptr) ctx.confirm(fmt::format("wrote {} ({} curves)", plot_, curves_));
-    if (table_ != nullptr) {
-      ctx.confirm(fmt::format("wrote {} ({})", out_, summary));
-    } else {
-      write_stdout(table);
-    }
-  }
-
- private:
-  std::string out_, plot_;
-  OutputSet files_;
-  OutputFile* table_ = nullptr;
-  OutputFile* figure_ = nullptr;
-  std::size_t curves_ = 0;
-};
 
 std::string station_label(const std::string& name, double d_ft) {
   return name.empty() ? fmt::format("{:+g}", d_ft) : name;
@@ -227,7 +189,7 @@ Command register_tuned_gust_command(CLI::App& app, Context& ctx) {
         auto request = certification_request<TunedGustRequest>(ctx, *o);
         request.h_min_ft = h_range->first;
         request.h_max_ft = h_range->second;
-        CertificationOutputs outputs(ctx, *out, *plot);
+        CommandOutputs outputs(ctx, *out, *plot);
         const TunedGustResult r = tuned_gust(ctx.aircraft(), request);
         if (outputs.plot()) {
           XYChart chart{"Gust gradient distance H, ft", "Peak |dn| over time, g", false, false, {}};
@@ -281,7 +243,7 @@ Command register_turbulence_loads_command(CLI::App& app, Context& ctx) {
             } else {
               request.max_frequency_hz = parse_finite_double(*cutoff);
             }
-            CertificationOutputs outputs(ctx, *out, *plot);
+            CommandOutputs outputs(ctx, *out, *plot);
             const TurbulenceLoadsResult r = turbulence_loads(ctx.aircraft(), request);
             if (outputs.plot()) {
               XYChart chart{"Circular frequency w, rad/s",

@@ -24,5 +24,6 @@ Command register_hazard_command(CLI::App& app, Context& ctx);
 Command register_edr_command(CLI::App& app, Context& ctx);
 Command register_tuned_gust_command(CLI::App& app, Context& ctx);
 Command register_turbulence_loads_command(CLI::App& app, Context& ctx);
+Command register_psd_command(CLI::App& app, Context& ctx);
 
 }  // namespace gustload::cli

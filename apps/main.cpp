@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
       gustload::cli::register_edr_command(app, ctx),
       gustload::cli::register_tuned_gust_command(app, ctx),
       gustload::cli::register_turbulence_loads_command(app, ctx),
+      gustload::cli::register_psd_command(app, ctx),
   };
   for (auto& c : commands) gustload::cli::add_global_options(*c.app, ctx);
   try {

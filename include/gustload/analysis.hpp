@@ -1,5 +1,5 @@
 // gustload/analysis: Analyses: validation and lag fit, certification gust loads, cabin envelope,
-// hazard, EDR, wind derivation, batch runs over files. Uses every layer below it.
+// hazard, EDR, wind derivation, batch runs over files, PSDs. Uses every layer below it.
 #pragma once
 
 #include "gustload/analysis/batch_files.hpp"
@@ -8,4 +8,5 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/analysis/validation.hpp"

@@ -76,6 +76,9 @@ class Quantity:
     alleviation_factor: ClassVar[Quantity]
     operating_altitude: ClassVar[Quantity]
     angular_frequency: ClassVar[Quantity]
+    psd_segment: ClassVar[Quantity]
+    psd_overlap: ClassVar[Quantity]
+    percentile: ClassVar[Quantity]
     def __init__(self, value: int) -> None: ...
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...

@@ -59,7 +59,11 @@ void bind_quantity(py::module_& m) {
       .value("operating_altitude", Quantity::operating_altitude,
              "Z_mo, maximum operating altitude, ft")
       .value("angular_frequency", Quantity::angular_frequency,
-             "omega of a frequency response, rad/s");
+             "omega of a frequency response, rad/s")
+      .value("psd_segment", Quantity::psd_segment, "length of a Welch PSD segment, s")
+      .value("psd_overlap", Quantity::psd_overlap,
+             "overlap of consecutive Welch segments, % of a segment")
+      .value("percentile", Quantity::percentile, "a percentile of a distribution, %");
 
   py::class_<QuantityInfo>(m, "QuantityInfo", "One row of the quantity table.")
       .def_readonly("quantity", &QuantityInfo::quantity)

@@ -225,6 +225,67 @@ bool BatchFilesStream::next(BatchChunk& chunk) {
   return true;
 }
 
+BatchSummaryBuilder::BatchSummaryBuilder(const BatchFilesResult& setup,
+                                         std::vector<double> percentiles)
+    : loads_(setup.models.size() * setup.stations_ft.size()),
+      stations_(setup.stations_ft.size()),
+      percentiles_(std::move(percentiles)),
+      peak_(loads_),
+      min_(loads_),
+      rms_(loads_) {
+  for (double p : percentiles_) check_quantity(Quantity::percentile, p, "summary percentiles: ");
+}
+
+void BatchSummaryBuilder::add(const LoadStatistics* st, std::size_t records) {
+  for (std::size_t r = 0; r < records; ++r) {
+    for (std::size_t l = 0; l < loads_; ++l) {
+      const LoadStatistics& s = st[r * loads_ + l];
+      peak_[l].push_back(s.peak_abs_g());
+      min_[l].push_back(s.min_g);
+      rms_[l].push_back(s.rms_g);
+    }
+  }
+}
+
+void BatchSummaryBuilder::add(const BatchChunk& chunk) {
+  add(chunk.statistics.data(), chunk.records.size());
+}
+
+void BatchSummaryBuilder::add(const BatchFilesResult& result) {
+  add(result.statistics.data(), result.records.size());
+}
+
+BatchSummary BatchSummaryBuilder::summary() const {
+  if (loads_ == 0 || peak_[0].empty()) throw InputError("batch summary of no record");
+  BatchSummary out;
+  out.percentiles = percentiles_;
+  for (std::size_t l = 0; l < loads_; ++l) {
+    BatchSummaryRow row;
+    row.model = l / stations_;
+    row.station = l % stations_;
+    row.records = peak_[l].size();
+    std::vector<double> peak = peak_[l], min = min_[l], rms = rms_[l];
+    std::sort(peak.begin(), peak.end());
+    std::sort(min.begin(), min.end());
+    std::sort(rms.begin(), rms.end());
+    for (double p : percentiles_) {
+      row.peak_abs_g.push_back(sorted_percentile(peak, p));
+      row.min_g.push_back(sorted_percentile(min, 100 - p));  // read downward (the header)
+      row.rms_g.push_back(sorted_percentile(rms, p));
+    }
+    row.peak_abs_g.push_back(peak.back());
+    row.min_g.push_back(min.front());
+    row.rms_g.push_back(rms.back());
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::string summary_column_label(const BatchSummary& summary, std::size_t column) {
+  return column < summary.percentiles.size() ? fmt::format("p{}", summary.percentiles[column])
+                                             : "max";
+}
+
 BatchFilesResult batch_files(const Aircraft& aircraft, const BatchFilesRequest& q,
                              const BatchProgress& progress) {
   BatchFilesStream stream(aircraft, q);

@@ -105,6 +105,12 @@ constexpr std::array kQuantities = {
     false, "CS-25.341 tabulates the gust velocities to 60,000 ft"},
   QuantityInfo{Quantity::angular_frequency, "angular frequency omega", "rad/s", 0, 1e12, false,
     "0 (steady) to far above any sampled motion (pi/h <= 3.2e5 rad/s); H(j omega) stays finite"},
+  QuantityInfo{Quantity::psd_segment, "Welch segment", "s", 1e-4, 1e7, false,
+    "8 samples at the smallest h to a segment of 115 days; it must also hold 8 samples of h"},
+  QuantityInfo{Quantity::psd_overlap, "Welch overlap", "%", 0, 99, false,
+    "0 (disjoint segments) to 99 %: each segment starts at least 1 % after the last"},
+  QuantityInfo{Quantity::percentile, "percentile", "%", 0, 100, false,
+    "0 (the least value) to 100 (the greatest)"},
 };
 // clang-format on
 

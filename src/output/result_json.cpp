@@ -607,4 +607,94 @@ std::string batch_json_records(const BatchFilesResult& r, const BatchChunk& chun
 
 std::string batch_json_end() { return "\n  ]\n}\n"; }
 
+std::string batch_json_end(const BatchFilesResult& r, const BatchSummary& summary) {
+  json s;
+  s["percentile_definition"] =
+      "Hyndman & Fan type 7 (numpy.percentile's default, linear); min_g read downward: its pP is "
+      "numpy.percentile(min_g, 100 - P), its max the most negative minimum";
+  s["percentiles"] = summary.percentiles;
+  s["columns"] = json::array();
+  for (std::size_t c = 0; c <= summary.percentiles.size(); ++c) {
+    s["columns"].push_back(summary_column_label(summary, c));
+  }
+  s["rows"] = json::array();
+  for (const BatchSummaryRow& row : summary.rows) {
+    const ModelSpec& spec = r.models[row.model];
+    json j{{"model", model_number(spec.kind)},   {"label", spec.label()},
+           {"lag_per_s", lag_or_null(spec)},     {"station", r.station_names[row.station]},
+           {"d_ft", r.stations_ft[row.station]}, {"records", row.records}};
+    const auto columns = [&](const std::vector<double>& v) {
+      json c;
+      for (std::size_t i = 0; i < v.size(); ++i) c[summary_column_label(summary, i)] = v[i];
+      return c;
+    };
+    j["peak_abs_g"] = columns(row.peak_abs_g);
+    j["min_g"] = columns(row.min_g);
+    j["rms_g"] = columns(row.rms_g);
+    s["rows"].push_back(std::move(j));
+  }
+  return "\n  ],\n  \"summary\": " + indented(s.dump(2), 2).substr(2) + "\n}\n";
+}
+
+std::string to_json(const PsdResult& r, int indent) {
+  const FrequencyUnit u = r.options.frequency_unit;
+  json out;
+  out["aircraft"] = r.point.aircraft_name;
+  out["condition"] = r.point.condition_name;
+  out["true_airspeed_ftps"] = r.point.true_airspeed_ftps;
+  out["wind"] = r.wind_description;
+  if (r.turbulence) {
+    out["turbulence"] = {
+        {"form", r.turbulence->form == TurbulenceForm::dryden ? "dryden" : "von_karman"},
+        {"sigma_ftps", r.turbulence->sigma_ftps},
+        {"scale_ft", r.turbulence->scale_ft}};
+  } else {
+    out["turbulence"] = nullptr;
+  }
+  out["frequency_unit"] = frequency_unit_name(u);
+  out["window"] = welch_window_name(r.options.window);
+  out["detrend"] = detrend_name(r.options.detrend);
+  out["overlap_percent"] = r.options.overlap_percent;
+  out["series"] = json::array();
+  const std::string f_key = u == FrequencyUnit::hz ? "frequency_hz" : "frequency_rad_per_s";
+  for (const PsdSeries& s : r.series) {
+    json j;
+    j["kind"] = psd_series_kind_name(s.kind);
+    if (s.spec) {
+      put_model(j, *s.spec);
+    } else {
+      j["model"] = nullptr;
+      j["lag_per_s"] = nullptr;
+    }
+    j["station_ft"] = s.kind == PsdSeriesKind::wind ? json(nullptr) : json(s.station_ft);
+    j["station"] = s.kind == PsdSeriesKind::wind ? json(nullptr) : json(s.station_name);
+    if (s.kind == PsdSeriesKind::measured) j["column"] = s.column;
+    j["unit"] = s.unit;
+    j["psd_unit"] = "(" + s.unit + ")^2/" + frequency_unit_name(u);
+    j["dt_s"] = s.dt_s;
+    j["samples"] = s.samples;
+    j["segment_samples"] = s.welch.segment;
+    j["segment_s"] = static_cast<double>(s.welch.segment) * s.dt_s;
+    j["overlap_samples"] = s.welch.overlap_samples;
+    j["segments"] = s.welch.segments;
+    j["degrees_of_freedom"] = s.welch.degrees_of_freedom;
+    j["bin_correlation"] = s.welch.bin_correlation;
+    j["enbw"] = frequency_in(u, s.welch.enbw_hz);
+    j["variance"] = s.variance;
+    j["band_variance"] = s.band_variance;
+    const auto in_unit = [&](const std::vector<double>& v, bool frequency) {
+      if (v.empty()) return json(nullptr);
+      json a = json::array();
+      for (double x : v) a.push_back(frequency ? frequency_in(u, x) : density_in(u, x));
+      return a;
+    };
+    j[f_key] = in_unit(s.welch.frequency_hz, true);
+    j["psd"] = in_unit(s.welch.psd, false);
+    j["model_continuous"] = in_unit(s.continuous, false);
+    j["model_sampled"] = in_unit(s.sampled, false);
+    out["series"].push_back(std::move(j));
+  }
+  return text(out, indent);
+}
+
 }  // namespace gustload

@@ -96,15 +96,7 @@ double autocorrelation(const TurbulenceSpec& s, double xi) {
 }
 
 double sampled_psd(const TurbulenceSpec& s, double V, double h, double f_hz) {
-  check_flight(V, h);
-  const auto lags =
-      static_cast<std::size_t>(std::ceil(kCorrelationSpanScales * s.scale_ft / (V * h)));
-  double sum = autocorrelation(s, 0.0);
-  for (std::size_t k = 1; k <= lags; ++k) {
-    const double tk = static_cast<double>(k) * h;
-    sum += 2 * autocorrelation(s, V * tk) * std::cos(2 * kPi * f_hz * tk);
-  }
-  return 2 * h * sum;
+  return sampled_psd(s, V, h, std::span<const double>(&f_hz, 1))[0];
 }
 
 // All of the generator that does not depend on the seed (turbulence_embedding.hpp).
@@ -275,19 +267,140 @@ std::vector<double> generate_turbulence(const TurbulenceSpec& s, double V, doubl
   return w;
 }
 
-PsdEstimate welch_psd(std::span<const double> x, double h, std::size_t segment) {
-  if (segment < 8 || x.size() < segment) {
-    throw InputError(fmt::format("welch_psd: need at least one segment of >= 8 samples ({} of {})",
-                                 x.size(), segment));
+std::string welch_window_name(WelchWindow window) {
+  switch (window) {
+    case WelchWindow::hann:
+      return "hann";
+    case WelchWindow::hamming:
+      return "hamming";
+    case WelchWindow::blackman:
+      return "blackman";
+    case WelchWindow::rectangular:
+      return "rectangular";
   }
-  std::vector<double> window(segment);
-  double w2 = 0;
-  for (std::size_t i = 0; i < segment; ++i) {
-    window[i] =
-        0.5 * (1 - std::cos(2 * kPi * static_cast<double>(i) / static_cast<double>(segment)));
-    w2 += window[i] * window[i];
+  return "?";
+}
+
+WelchWindow parse_welch_window(const std::string& name) {
+  for (auto w :
+       {WelchWindow::hann, WelchWindow::hamming, WelchWindow::blackman, WelchWindow::rectangular}) {
+    if (name == welch_window_name(w)) return w;
+  }
+  if (name == "boxcar") return WelchWindow::rectangular;
+  throw InputError(fmt::format(
+      "window '{}' is not known: it must be hann, hamming, blackman or rectangular", name));
+}
+
+std::string detrend_name(Detrend detrend) {
+  switch (detrend) {
+    case Detrend::none:
+      return "none";
+    case Detrend::mean:
+      return "mean";
+    case Detrend::linear:
+      return "linear";
+  }
+  return "?";
+}
+
+Detrend parse_detrend(const std::string& name) {
+  for (auto d : {Detrend::none, Detrend::mean, Detrend::linear}) {
+    if (name == detrend_name(d)) return d;
+  }
+  if (name == "constant") return Detrend::mean;
+  throw InputError(fmt::format("detrend '{}' is not known: it must be none, mean or linear", name));
+}
+
+namespace {
+
+std::vector<double> welch_window(WelchWindow kind, std::size_t n) {
+  std::vector<double> w(n, 1.0);
+  const double N = static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * kPi * static_cast<double>(i) / N;
+    switch (kind) {
+      case WelchWindow::hann:
+        w[i] = 0.5 * (1 - std::cos(a));
+        break;
+      case WelchWindow::hamming:
+        w[i] = 0.54 - 0.46 * std::cos(a);
+        break;
+      case WelchWindow::blackman:
+        w[i] = 0.42 - 0.5 * std::cos(a) + 0.08 * std::cos(2 * a);
+        break;
+      case WelchWindow::rectangular:
+        break;
+    }
+  }
+  return w;
+}
+
+// The segment, detrended, times the window, into `out`.
+void detrended_segment(std::span<const double> x, Detrend detrend,
+                       const std::vector<double>& window, std::vector<std::complex<double>>& out) {
+  const std::size_t n = x.size();
+  double mean = 0, slope = 0, centre = 0;
+  if (detrend != Detrend::none) {
+    for (std::size_t i = 0; i < n; ++i) mean += x[i];
+    mean /= static_cast<double>(n);
+  }
+  if (detrend == Detrend::linear) {  // least squares: slope about the centre (n - 1) / 2
+    centre = 0.5 * static_cast<double>(n - 1);
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = static_cast<double>(i) - centre;
+      sxy += u * (x[i] - mean);
+      sxx += u * u;
+    }
+    slope = sxy / sxx;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double trend =
+        detrend == Detrend::linear ? mean + slope * (static_cast<double>(i) - centre) : mean;
+    out[i] = (x[i] - trend) * window[i];
+  }
+}
+
+}  // namespace
+
+PsdEstimate welch_psd(std::span<const double> x, double h, const WelchOptions& o) {
+  const std::size_t segment = o.segment;
+  if (segment < 8 || x.size() < segment) {
+    throw InputError(fmt::format(
+        "Welch segment of {} samples: it must hold at least 8 samples and at most the record's {}",
+        segment, x.size()));
+  }
+  if (!(std::isfinite(o.overlap) && o.overlap >= 0 && o.overlap < 1)) {
+    throw InputError(fmt::format(
+        "Welch overlap {} of a segment: it must be at least 0 and less than 1 (100 %)", o.overlap));
+  }
+  const auto overlap_samples =
+      static_cast<std::size_t>(std::floor(o.overlap * static_cast<double>(segment)));
+  if (overlap_samples >= segment) {
+    throw InputError(
+        fmt::format("Welch overlap {} of a segment of {} samples shares every sample: lower it",
+                    o.overlap, segment));
+  }
+  if (!(std::isfinite(h) && h > 0)) {
+    throw InputError(fmt::format("Welch estimate: sample interval {} s must be > 0", h));
+  }
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (!std::isfinite(x[k])) {
+      throw InputError(fmt::format("Welch estimate: sample {} is not a finite number", k));
+    }
+  }
+  const std::vector<double> window = welch_window(o.window, segment);
+  double w1 = 0, w2 = 0, w4 = 0;
+  for (double w : window) {
+    w1 += w;
+    w2 += w * w;
+    w4 += w * w * w * w;
   }
   PsdEstimate out;
+  out.segment = segment;
+  out.overlap_samples = overlap_samples;
+  out.window = o.window;
+  out.detrend = o.detrend;
   const std::size_t bins = segment / 2;
   out.psd.assign(bins - 1, 0.0);
   out.frequency_hz.resize(bins - 1);
@@ -296,18 +409,53 @@ PsdEstimate welch_psd(std::span<const double> x, double h, std::size_t segment) 
   }
   Eigen::FFT<double> fft;
   std::vector<std::complex<double>> in(segment), spec;
-  const std::size_t step = segment / 2;
+  const std::size_t step = segment - overlap_samples;
   for (std::size_t start = 0; start + segment <= x.size(); start += step) {
-    double mean = 0;
-    for (std::size_t i = 0; i < segment; ++i) mean += x[start + i];
-    mean /= static_cast<double>(segment);
-    for (std::size_t i = 0; i < segment; ++i) in[i] = (x[start + i] - mean) * window[i];
+    detrended_segment(x.subspan(start, segment), o.detrend, window, in);
     fft.fwd(spec, in);
     for (std::size_t j = 1; j < bins; ++j) out.psd[j - 1] += std::norm(spec[j]);
     ++out.segments;
   }
   const double scale = 2 * h / (w2 * static_cast<double>(out.segments));
   for (auto& p : out.psd) p *= scale;
+  // Equivalent degrees of freedom and the bin correlation (the header).
+  const auto K = static_cast<double>(out.segments);
+  double sum = 0;
+  for (std::size_t m = 1; m < out.segments && m * step < segment; ++m) {
+    double rho = 0;
+    for (std::size_t i = 0; i + m * step < segment; ++i) rho += window[i] * window[i + m * step];
+    rho /= w2;
+    sum += (1 - static_cast<double>(m) / K) * rho * rho;
+  }
+  out.degrees_of_freedom = 2 * K / (1 + 2 * sum);
+  out.bin_correlation = static_cast<double>(segment) * w4 / (w2 * w2);
+  out.enbw_hz = static_cast<double>(segment) * w2 / (w1 * w1 * h);
+  return out;
+}
+
+PsdEstimate welch_psd(std::span<const double> x, double h, std::size_t segment) {
+  WelchOptions o;
+  o.segment = segment;
+  return welch_psd(x, h, o);
+}
+
+std::vector<double> sampled_psd(const TurbulenceSpec& s, double V, double h,
+                                std::span<const double> f_hz) {
+  check_flight(V, h);
+  const auto lags =
+      static_cast<std::size_t>(std::ceil(kCorrelationSpanScales * s.scale_ft / (V * h)));
+  std::vector<double> R(lags + 1);
+  for (std::size_t k = 0; k <= lags; ++k)
+    R[k] = autocorrelation(s, V * (static_cast<double>(k) * h));
+  std::vector<double> out;
+  out.reserve(f_hz.size());
+  for (double f : f_hz) {
+    double sum = R[0];
+    for (std::size_t k = 1; k <= lags; ++k) {
+      sum += 2 * R[k] * std::cos(2 * kPi * f * (static_cast<double>(k) * h));
+    }
+    out.push_back(2 * h * sum);
+  }
   return out;
 }
 

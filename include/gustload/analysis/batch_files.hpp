@@ -132,6 +132,49 @@ class BatchFilesStream {
   std::size_t source_ = 0, source_first_ = 0;  // the source of record done_ and its first record
 };
 
+// ---- the summary across records (`batch --summary`) ----
+// For each model and station, percentiles across the records of three statistics: peak |dn|,
+// rms and min dn, by percentile() (load_statistics.hpp: Hyndman & Fan type 7, numpy.percentile's
+// default). Peak and rms are read upward: p90 is numpy.percentile(values, 90), "max" the greatest.
+// The minima are read downward, by severity: p90 of min_dn is numpy.percentile(min_dn, 10), the
+// level 90 % of the records' minima stay above, and "max" is the most negative minimum.
+
+/// The percentiles a summary gives by default (the greatest value is always given too, as "max").
+inline const std::vector<double> kDefaultSummaryPercentiles{50, 90, 99};
+
+struct BatchSummaryRow {
+  std::size_t model = 0, station = 0;  ///< indices into BatchFilesResult's models and stations
+  std::size_t records = 0;
+  /// One per percentile, then the extreme ("max"), g.
+  std::vector<double> peak_abs_g, min_g, rms_g;
+};
+
+struct BatchSummary {
+  std::vector<double> percentiles;    ///< as requested, each within Quantity::percentile
+  std::vector<BatchSummaryRow> rows;  ///< model-major, then station
+};
+
+/// Collects the statistics of a batch's chunks (three doubles a record, model and station) and
+/// summarizes them.
+class BatchSummaryBuilder {
+ public:
+  /// InputError for a percentile outside Quantity::percentile (naming it).
+  BatchSummaryBuilder(const BatchFilesResult& setup, std::vector<double> percentiles);
+  void add(const BatchChunk& chunk);
+  void add(const BatchFilesResult& result);  ///< every record of a finished batch
+  /// InputError when no record was added.
+  BatchSummary summary() const;
+
+ private:
+  void add(const LoadStatistics* statistics, std::size_t records);
+  std::size_t loads_ = 0, stations_ = 0;
+  std::vector<double> percentiles_;
+  std::vector<std::vector<double>> peak_, min_, rms_;  // per load: one per record
+};
+
+/// The label of a summary column: "p50", "p99.9", and "max" for the extreme.
+std::string summary_column_label(const BatchSummary& summary, std::size_t column);
+
 /// Runs the batch: a BatchFilesStream collected. InputError for every bad input, naming the record
 /// (file, line, column).
 BatchFilesResult batch_files(const Aircraft& aircraft, const BatchFilesRequest& request,

@@ -74,6 +74,9 @@ enum class Quantity {
   alleviation_factor,   ///< F_g, the flight profile alleviation factor of CS-25.341(a)(6)
   operating_altitude,   ///< Z_mo, maximum operating altitude (CS-25.1527), ft
   angular_frequency,    ///< omega of a frequency response, rad/s
+  psd_segment,          ///< length of a Welch PSD segment, s
+  psd_overlap,          ///< overlap of consecutive Welch segments, % of a segment
+  percentile,           ///< a percentile of a distribution, %
 };
 // clang-format on
 

@@ -28,4 +28,15 @@ struct LoadStatistics {
 /// The statistics of one series. InputError for an empty series or a non-finite sample.
 LoadStatistics load_statistics(std::span<const double> dn_g);
 
+/// The p-th percentile (0 <= p <= 100) of values: the linear interpolation between the order
+/// statistics x_(0) <= ... <= x_(n-1) of Hyndman & Fan (1996) type 7, numpy.percentile's default
+/// ('linear'), computed as NumPy computes it (so equal to it to the last bit):
+///   v = (n - 1) (p / 100), i = floor(v), g = v - i, a = x_(i), b = x_(min(i + 1, n - 1)),
+///   q = a + (b - a) g for g < 0.5, b - (b - a)(1 - g) otherwise.
+/// p = 0 gives the least value, p = 100 the greatest. InputError for no values, a non-finite one
+/// or a p outside Quantity::percentile.
+double percentile(std::span<const double> values, double p);
+/// The same of values already sorted ascending (no check of the order).
+double sorted_percentile(std::span<const double> sorted, double p);
+
 }  // namespace gustload

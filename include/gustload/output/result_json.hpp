@@ -30,6 +30,7 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/model/aircraft.hpp"
@@ -61,6 +62,20 @@ void write_wind_json(const WindSeries& wind, double true_airspeed_ftps, const Te
 std::string batch_json_begin(const BatchFilesResult& setup);
 std::string batch_json_records(const BatchFilesResult& setup, const BatchChunk& chunk);
 std::string batch_json_end();
+/// The end with the summary across records (`batch --summary`, batch_files.hpp) after the
+/// records: summary (percentile_definition, percentiles [], columns ["p50", ..., "max"], rows
+/// (model, label, lag_per_s, station, d_ft, records, peak_abs_g {p50: .., max: ..}, min_g {..},
+/// rms_g {..}))).
+std::string batch_json_end(const BatchFilesResult& setup, const BatchSummary& summary);
+
+/// psd: aircraft, condition, true_airspeed_ftps, wind, turbulence (form, sigma_ftps, scale_ft;
+/// null unless the wind is turbulence), frequency_unit ("Hz" or "rad/s"), window, detrend,
+/// overlap_percent, series (kind ("wind", "load", "measured"), model, lag_per_s, station_ft,
+/// station (null for the wind), column (measured), unit, psd_unit ("g^2/Hz", ...), dt_s, samples,
+/// segment_samples, segment_s, overlap_samples, segments, degrees_of_freedom, bin_correlation,
+/// enbw (in the frequency unit), variance, band_variance, frequency_hz or frequency_rad_per_s [],
+/// psd [], model_continuous [] and model_sampled [] (null where not defined)).
+std::string to_json(const PsdResult& r, int indent = 2);
 
 /// tuned_gust: aircraft, condition, altitude_ft, true_airspeed_ftps, speed, u_ref_eas_ftps, fg,
 /// fg_source, sigma, rows (model, lag_per_s, station_ft, station, critical_h_ft, u_ds_tas_ftps,

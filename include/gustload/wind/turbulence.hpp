@@ -105,15 +105,68 @@ std::uint64_t turbulence_memory_bytes(const TurbulenceSpec& spec, double true_ai
 std::vector<double> generate_turbulence(const TurbulenceSpec& spec, double true_airspeed_ftps,
                                         double dt_s, std::size_t n, std::uint64_t seed);
 
-/// Welch PSD estimate: Hann-windowed segments of `segment` samples, 50 % overlap, mean removed per
-/// segment, one-sided, (units of x)^2 / Hz. Frequencies f_j = j / (segment h), j = 1 .. segment/2
-/// - 1.
-struct PsdEstimate {
-  std::vector<double> frequency_hz;
-  std::vector<double> psd;
-  std::size_t segments = 0;
+// Welch PSD estimate (Welch 1967; the scaling of scipy.signal.welch's 'density'): the record x_k
+// (k = 0 .. n-1, interval h) is cut into K segments of N samples, each starting D = N - O samples
+// after the last (O = floor(overlap N) samples shared); each segment is detrended (none, its mean,
+// or its least-squares line), multiplied by the periodic window w_i (i = 0 .. N-1)
+//   hann      w_i = 0.5 - 0.5 cos(2 pi i / N)
+//   hamming   w_i = 0.54 - 0.46 cos(2 pi i / N)
+//   blackman  w_i = 0.42 - 0.5 cos(2 pi i / N) + 0.08 cos(4 pi i / N)
+//   rectangular w_i = 1
+// and its DFT X_j taken; the one-sided density, (units of x)^2 / Hz, is
+//   P(f_j) = 2 h / (K sum_i w_i^2) sum over segments |X_j|^2,   f_j = j / (N h),  j = 1 .. N/2 - 1
+// (j = 0 and j = N/2 are left out: the first is what the detrending removes, the second, Nyquist
+// for an even N, is not doubled). Its integral sum_j P(f_j) / (N h) is the variance of x within
+// the band, as Parseval gives it for the windowed segments.
+// Equivalent degrees of freedom (Percival & Walden 1993, Eq. 292b): for a Gaussian process whose
+// spectrum is smooth over a bin, P(f) / S(f) ~ chi^2_nu / nu with
+//   nu = 2 K / (1 + 2 sum_{m=1}^{K-1} (1 - m / K) rho(m D)^2),  rho(s) = sum_i w_i w_{i+s} / sum_i
+//   w_i^2
+// so that var P / S^2 = 2 / nu. Neighbouring bins are correlated by the window (for white noise
+// the squared correlation at m bins is |sum_i w_i^2 e^{-2 pi i m i/N}|^2 / (sum_i w_i^2)^2); the
+// mean of B >> 1 adjacent bins has about nu B / c degrees of freedom, c = N sum w^4 / (sum w^2)^2
+// (the sum of those squared correlations over m, by Parseval: 35/18 for hann, 1 for rectangular).
+enum class WelchWindow { hann, hamming, blackman, rectangular };
+enum class Detrend { none, mean, linear };
+
+/// "hann", "hamming", "blackman", "rectangular"; parse_welch_window also takes "boxcar" (scipy's
+/// name). InputError naming the choices otherwise.
+std::string welch_window_name(WelchWindow window);
+WelchWindow parse_welch_window(const std::string& name);
+/// "none", "mean", "linear"; parse_detrend also takes scipy's "constant" for "mean".
+std::string detrend_name(Detrend detrend);
+Detrend parse_detrend(const std::string& name);
+
+struct WelchOptions {
+  std::size_t segment = 0;  ///< N, samples a segment (>= 8, <= the record)
+  double overlap = 0.5;     ///< O / N, in [0, 1): O = floor(overlap N) samples shared
+  WelchWindow window = WelchWindow::hann;
+  Detrend detrend = Detrend::mean;
 };
+
+struct PsdEstimate {
+  std::vector<double> frequency_hz;  ///< f_j, j = 1 .. N/2 - 1
+  std::vector<double> psd;           ///< P(f_j), (units of x)^2 / Hz
+  std::size_t segments = 0;          ///< K
+  std::size_t segment = 0;           ///< N
+  std::size_t overlap_samples = 0;   ///< O
+  WelchWindow window = WelchWindow::hann;
+  Detrend detrend = Detrend::mean;
+  double degrees_of_freedom = 0;  ///< nu of a bin (above)
+  double bin_correlation = 1;     ///< c = N sum w^4 / (sum w^2)^2 (above)
+  double enbw_hz = 0;             ///< equivalent noise bandwidth N sum w^2 / ((sum w)^2 h)
+};
+
+/// InputError (naming the field: segment, overlap) for a segment of fewer than 8 samples or longer
+/// than x, an overlap outside [0, 1) or one that leaves a step of no sample; and for an x with a
+/// non-finite sample.
+PsdEstimate welch_psd(std::span<const double> x, double dt_s, const WelchOptions& options);
+/// Hann, 50 % overlap, mean removed: welch_psd(x, dt_s, {segment}).
 PsdEstimate welch_psd(std::span<const double> x, double dt_s, std::size_t segment);
+
+/// sampled_psd at each frequency (the autocorrelation computed once for all of them).
+std::vector<double> sampled_psd(const TurbulenceSpec& spec, double true_airspeed_ftps, double dt_s,
+                                std::span<const double> f_hz);
 
 /// A portable normal(0, 1) generator (xoshiro256** seeded by splitmix64, Box-Muller).
 class NormalGenerator {
