@@ -21,6 +21,7 @@ from ._gustload import (GustloadWarning, InputError, InternalError,  # noqa: F40
                         __version__)
 from . import results  # noqa: F401
 from .results import (BatchFilesResult, BatchRecord, BatchStatistics,  # noqa: F401
+                      BatchSummary, PsdEstimate,
                       CabinEnvelope, CabinEnvelopeResult, CabinHazardResult, CabinSpan,
                       DerivedWind, EdrEstimate, ErrorMetrics, FlightTrace, HazardResult,
                       HazardRow, PrattWalkerLoad, ReportStudy, StudyBlock, StudyResult,

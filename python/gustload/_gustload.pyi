@@ -10,6 +10,7 @@ import numpy.typing as npt
 
 from .results import (BatchFilesResult, BatchStatistics, CabinEnvelope, CabinEnvelopeResult,
                       CabinHazardResult, DerivedWind, EdrEstimate, ErrorMetrics, HazardResult,
+                      PsdEstimate,
                       HazardRow, ReportStudy, StudyBlock, StudyResult, TunedGustResult,
                       TurbulenceLoadsResult, ValidationRow)
 
@@ -857,7 +858,8 @@ def batch_files(aircraft: Aircraft, *, condition: str = ..., models: Sequence[Mo
                 stations: _StationsArg = ..., dt_s: float = ..., inputs: Sequence[str] = ...,
                 synthetic: int = ..., synthetic_wind: _WindArg = ..., duration_s: float = ...,
                 seed: int = ..., threads: int = ..., max_gap_s: float = ...,
-                progress: Optional[Callable[[int, int], object]] = ...) -> BatchFilesResult: ...
+                progress: Optional[Callable[[int, int], object]] = ...,
+                percentiles: Optional[Sequence[float]] = ...) -> BatchFilesResult: ...
 
 class StreamingEngine:
     def __init__(self, models: Union[DiscreteModel, Sequence[DiscreteModel]],
@@ -968,6 +970,9 @@ def icao_category(edr_m23_per_s: float) -> str: ...
 def edr_from_wind(wg_ftps: npt.ArrayLike, dt_s: float, true_airspeed_ftps: float, *,
                   t0_s: float = ..., window_s: float = ...,
                   noise_floor: bool = ...) -> EdrEstimate: ...
+def psd(x: npt.ArrayLike, dt_s: float, *, window: str = ..., segment_s: Optional[float] = ...,
+        segment_samples: Optional[int] = ..., overlap_percent: float = ...,
+        detrend: str = ..., frequency_unit: str = ...) -> PsdEstimate: ...
 def edr_from_acceleration(dn_g: npt.ArrayLike, dt_s: float, true_airspeed_ftps: float,
                           model: DiscreteModel, station_ft: float, *, t0_s: float = ...,
                           window_s: float = ..., noise_floor: bool = ...) -> EdrEstimate: ...

@@ -199,6 +199,21 @@ class BatchRecord(Result):
 
 
 @dataclass(frozen=True, eq=False)
+class BatchSummary(Result):
+    """batch_files(percentiles=...): across records, for each model and station, arrays
+    [model, station, column] of the percentiles (Hyndman & Fan type 7, numpy.percentile's
+    default) then the extreme ('max'). peak_abs_g and rms_g read upward; min_g downward: its
+    column pP is numpy.percentile(min_g, 100 - P), its 'max' the most negative minimum."""
+
+    percentiles: Array
+    columns: List[str]                # 'p50', ..., 'max'
+    peak_abs_g: Array
+    min_g: Array
+    rms_g: Array
+    records: Array                    # [model, station], int64
+
+
+@dataclass(frozen=True, eq=False)
 class BatchFilesResult(Result):
     """batch_files: arrays [record, model, station]; times in each record's own time."""
 
@@ -219,6 +234,7 @@ class BatchFilesResult(Result):
     records: List[BatchRecord]
     warnings: List[str]
     threads: int
+    summary: Optional[BatchSummary] = _extra(None)  # with percentiles=...
 
     def to_xarray(self) -> xarray.Dataset:
         """The arrays as an xarray.Dataset over record x model x station (records labelled by
@@ -490,6 +506,31 @@ class EdrEstimate(Result):
         return [{"t_start_s": a, "t_end_s": b, "edr_m23_per_s": e}
                 for a, b, e in zip(self.t_start_s.tolist(), self.t_end_s.tolist(),
                                    self.edr_m23_per_s.tolist())]
+
+
+# ---- PSD --------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class PsdEstimate(Result):
+    """psd: a one-sided Welch PSD (docs/spectra.md), frequency in frequency_unit ('Hz' or
+    'rad/s'), psd in units^2 per frequency_unit."""
+
+    frequency: Array                  # bins 1 .. N/2 - 1
+    psd: Array
+    frequency_unit: str
+    window: str                       # 'hann', 'hamming', 'blackman', 'rectangular'
+    detrend: str                      # 'none', 'mean', 'linear'
+    overlap_percent: float
+    dt_s: float
+    samples: int
+    segment_samples: int              # N
+    segment_s: float
+    overlap_samples: int
+    segments: int                     # K
+    degrees_of_freedom: float         # of a bin: psd / S ~ chi^2_nu / nu
+    bin_correlation: float            # c: the mean of B bins has about nu B / c dof
+    enbw: float                       # equivalent noise bandwidth, in frequency_unit
+    band_variance: float              # the psd's integral over the bins, units^2
 
 
 # ---- validation -------------------------------------------------------------------------------

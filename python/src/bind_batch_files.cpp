@@ -36,6 +36,36 @@ py::array_t<double> extreme_times(const BatchFilesResult& r, bool of_max) {
   return t;
 }
 
+// A results.BatchSummary: arrays [model, station, column] (the percentiles, then the extreme).
+py::object summary_result(const BatchFilesResult& r, const BatchSummary& s) {
+  const std::size_t M = r.models.size(), S = r.stations_ft.size(), C = s.percentiles.size() + 1;
+  const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(M), static_cast<py::ssize_t>(S),
+                                       static_cast<py::ssize_t>(C)};
+  py::array_t<double> peak(shape), min(shape), rms(shape);
+  py::array_t<std::int64_t> records(std::vector<py::ssize_t>{shape[0], shape[1]});
+  for (const BatchSummaryRow& row : s.rows) {
+    for (std::size_t c = 0; c < C; ++c) {
+      const auto i = static_cast<py::ssize_t>(row.model), j = static_cast<py::ssize_t>(row.station),
+                 k = static_cast<py::ssize_t>(c);
+      peak.mutable_at(i, j, k) = row.peak_abs_g[c];
+      min.mutable_at(i, j, k) = row.min_g[c];
+      rms.mutable_at(i, j, k) = row.rms_g[c];
+    }
+    records.mutable_at(static_cast<py::ssize_t>(row.model), static_cast<py::ssize_t>(row.station)) =
+        static_cast<std::int64_t>(row.records);
+  }
+  std::vector<std::string> columns;
+  for (std::size_t c = 0; c < C; ++c) columns.push_back(summary_column_label(s, c));
+  py::dict d;
+  d["percentiles"] = copy_array(s.percentiles);
+  d["columns"] = columns;
+  d["peak_abs_g"] = peak;
+  d["min_g"] = min;
+  d["rms_g"] = rms;
+  d["records"] = records;
+  return make_result("BatchSummary", d);
+}
+
 }  // namespace
 
 void bind_batch_files(py::module_& m) {
@@ -44,7 +74,8 @@ void bind_batch_files(py::module_& m) {
       [](const Aircraft& aircraft, std::string condition, std::vector<ModelSpec> models,
          const py::handle& stations, double dt_s, std::vector<std::string> inputs,
          std::size_t synthetic, const py::handle& synthetic_wind, double duration_s,
-         std::uint64_t seed, unsigned threads, double max_gap_s, const py::object& progress) {
+         std::uint64_t seed, unsigned threads, double max_gap_s, const py::object& progress,
+         const std::optional<std::vector<double>>& percentiles) {
         BatchFilesRequest q;
         q.condition = std::move(condition);
         q.models = std::move(models);
@@ -65,9 +96,15 @@ void bind_batch_files(py::module_& m) {
           if (!progress.is_none()) progress(done, total);
         };
         BatchFilesResult r;
+        std::optional<BatchSummary> summary;
         {
           py::gil_scoped_release release;
           r = batch_files(aircraft, q, report);
+          if (percentiles) {
+            BatchSummaryBuilder builder(r, *percentiles);
+            builder.add(r);
+            summary = builder.summary();
+          }
         }
         warn(r.warnings);
         py::dict out = statistics_arrays(r.statistics, r.records.size(), r.models.size(),
@@ -82,6 +119,7 @@ void bind_batch_files(py::module_& m) {
         out["records"] = record_infos(r);
         out["warnings"] = r.warnings;
         out["threads"] = r.threads;
+        out["summary"] = summary ? summary_result(r, *summary) : py::none();
         return make_result("BatchFilesResult", out);
       },
       "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a,
@@ -90,7 +128,7 @@ void bind_batch_files(py::module_& m) {
       "synthetic_wind"_a = BatchFilesRequest{}.synthetic_wind.text,
       "duration_s"_a = BatchFilesRequest{}.duration_s, "seed"_a = BatchFilesRequest{}.seed,
       "threads"_a = BatchFilesRequest{}.threads, "max_gap_s"_a = BatchFilesRequest{}.max_gap_s,
-      "progress"_a = py::none(),
+      "progress"_a = py::none(), "percentiles"_a = py::none(),
       "What `gustload batch` runs: the load statistics of wind files, directories of *.csv files "
       "(sorted) and `synthetic` realizations of synthetic_wind (seeds seed, seed + 1, ...), for "
       "every model and station (names or ft; default every station of the aircraft), at h = "
@@ -99,7 +137,9 @@ void bind_batch_files(py::module_& m) {
       "peak_abs_g [g], max_sample, min_sample, samples, t_max_s, t_min_s [s, in each record's "
       "own time: t0 + k h]; and point, models, stations_ft, station_names, dt_s, records (source, "
       "seed, samples, t0_s per record), warnings (also issued as GustloadWarning), threads. "
-      "progress(done, total), if given, is called after each chunk of records.");
+      "progress(done, total), if given, is called after each chunk of records. With "
+      "percentiles (e.g. [50, 90, 99]) also summary: a BatchSummary of the percentiles across "
+      "records (`gustload batch --summary`, docs/fleet.md).");
 }
 
 }  // namespace gustload::python

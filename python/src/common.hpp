@@ -180,5 +180,6 @@ void bind_hazard(py::module_& m);
 void bind_edr(py::module_& m);
 void bind_derive_wind(py::module_& m);
 void bind_gust_loads(py::module_& m);
+void bind_psd(py::module_& m);
 
 }  // namespace gustload::python

@@ -45,6 +45,7 @@ PYBIND11_MODULE(_gustload, m) {
   gp::bind_edr(m);
   gp::bind_derive_wind(m);
   gp::bind_gust_loads(m);
+  gp::bind_psd(m);
   m.attr("G0_FTPS2") = gustload::units::kStandardGravity_ftps2;
   m.attr("__version__") = GUSTLOAD_VERSION;
 }

@@ -69,7 +69,7 @@ WelchOptions welch_options(const PsdOptions& o, std::size_t n, double h) {
   w.overlap = check_quantity(Quantity::psd_overlap, o.overlap_percent, "overlap_percent: ") / 100;
   if (o.segment_samples > 0) {
     w.segment = o.segment_samples;
-  } else if (o.segment_s > 0) {
+  } else if (o.segment_s != 0) {  // a negative or NaN one refused by the check
     check_quantity(Quantity::psd_segment, o.segment_s, "segment_s: ");
     w.segment = static_cast<std::size_t>(std::llround(o.segment_s / h));
   } else {

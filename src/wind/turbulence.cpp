@@ -429,7 +429,7 @@ PsdEstimate welch_psd(std::span<const double> x, double h, const WelchOptions& o
   }
   out.degrees_of_freedom = 2 * K / (1 + 2 * sum);
   out.bin_correlation = static_cast<double>(segment) * w4 / (w2 * w2);
-  out.enbw_hz = static_cast<double>(segment) * w2 / (w1 * w1 * h);
+  out.enbw_hz = w2 / (w1 * w1 * h);  // N sum w^2 / (sum w)^2 bins of 1 / (N h)
   return out;
 }
 

@@ -154,7 +154,7 @@ struct PsdEstimate {
   Detrend detrend = Detrend::mean;
   double degrees_of_freedom = 0;  ///< nu of a bin (above)
   double bin_correlation = 1;     ///< c = N sum w^4 / (sum w^2)^2 (above)
-  double enbw_hz = 0;             ///< equivalent noise bandwidth N sum w^2 / ((sum w)^2 h)
+  double enbw_hz = 0;  ///< equivalent noise bandwidth: N sum w^2 / (sum w)^2 bins of 1 / (N h)
 };
 
 /// InputError (naming the field: segment, overlap) for a segment of fewer than 8 samples or longer
