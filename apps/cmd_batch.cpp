@@ -223,7 +223,7 @@ Command register_batch_command(CLI::App& app, Context& ctx) {
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar even on a terminal");
   cmd->add_flag("--summary", o->summary,
                 "after the records, percentiles across them of each model and station's peak, "
-                "min and rms (docs/fleet.md)");
+                "min and rms (docs/cli.md)");
   CLI::Option* percentiles =
       cmd->add_option("--percentiles", o->percentiles,
                       "the summary's percentiles, % (comma-separated; the max is always given)")

@@ -34,7 +34,7 @@ struct PsdCliOptions {
   double overlap_percent = PsdOptions{}.overlap_percent;
   std::string detrend = detrend_name(PsdOptions{}.detrend);
   std::string frequency_unit = frequency_unit_name(PsdOptions{}.frequency_unit);
-  std::string out, csv, plot;
+  std::string out, csv, plot, plot_wind;
 };
 
 PsdOptions psd_options(const PsdCliOptions& o) {
@@ -198,14 +198,11 @@ std::string psd_csv(const PsdResult& r) {
   return text;
 }
 
-// Log-log: each series' estimate, its sampled model and (dashed in the legend's words) the
-// continuous one. The wind's (ft/s)^2 and the loads' g^2 share no axis: a chart per unit would
-// need two files, so the loads are drawn when there are any, the wind otherwise.
-XYChart psd_chart(const PsdResult& r) {
+// Log-log: each series' estimate, its sampled model and its continuous one; the loads' (g^2) or
+// the wind's ((ft/s)^2: they share no axis).
+XYChart psd_chart(const PsdResult& r, bool wind) {
   const FrequencyUnit u = r.options.frequency_unit;
-  bool loads = false;
-  for (const PsdSeries& s : r.series) loads = loads || s.kind != PsdSeriesKind::wind;
-  const std::string unit = loads ? "g" : "ft/s";
+  const std::string unit = wind ? "ft/s" : "g";
   XYChart chart{fmt::format("Frequency, {}", frequency_unit_name(u)),
                 fmt::format("PSD, ({})^2/{}", unit, frequency_unit_name(u)),
                 true,
@@ -249,7 +246,7 @@ void run_psd(const Context& ctx, const PsdCliOptions& o) {
   const StudyRequest request = study_request(ctx, o.study);
   std::vector<std::string> inputs = input_files({request.wind});
   if (!o.flight.empty()) inputs.push_back(o.flight);
-  CommandOutputs outputs(ctx, o.out, o.plot, o.csv, inputs);
+  CommandOutputs outputs(ctx, o.out, o.plot, o.csv, inputs, o.plot_wind);
   check_study_memory(ctx, request, request.models.size() * request.stations.size());
   const StudyResult study = run_study(ctx.aircraft(), request);
   ctx.warn(study.warnings);
@@ -275,7 +272,8 @@ void run_psd(const Context& ctx, const PsdCliOptions& o) {
       });
     }
   }
-  if (outputs.plot()) outputs.write_figure(psd_chart(r));
+  if (outputs.plot()) outputs.write_figure(psd_chart(r, false));
+  if (outputs.second_plot()) outputs.write_second_figure(psd_chart(r, true));
   if (outputs.csv()) outputs.write_csv(psd_csv(r));
   const PsdSeries& wind = r.series.front();
   outputs.finish(ctx, ctx.json() ? to_json(r) + "\n" : psd_text(r, "psd"),
@@ -315,9 +313,13 @@ Command register_psd_command(CLI::App& app, Context& ctx) {
   add_out_option(*cmd, o->out, "the table, or JSON with --format json");
   cmd->add_option("--csv", o->csv, "also every frequency of every series as CSV to FILE")
       ->check(non_empty_path_check());
-  cmd->add_option("--plot", o->plot,
-                  "also draw the PSDs (log-log) with the model spectra to FILE.svg/.png/.pdf "
-                  "(gnuplot)")
+  cmd->add_option(
+         "--plot", o->plot,
+         "also draw the loads' PSDs (log-log) with the model spectra to FILE.svg/.png/.pdf "
+         "(gnuplot)")
+      ->check(non_empty_path_check());
+  cmd->add_option("--plot-wind", o->plot_wind,
+                  "also draw the wind's PSD (log-log) with its model spectra to FILE.svg/.png/.pdf")
       ->check(non_empty_path_check());
   return {cmd, [&ctx, o] { run_psd(ctx, *o); }};
 }

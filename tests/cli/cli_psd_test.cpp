@@ -74,10 +74,10 @@ TEST(CliPsd, JsonStatesTheSettingsAndRadPerSecondIsTheHzRunConverted) {
 TEST(CliPsd, TextCsvAndPlotOfAWindAndMeasuredChannels) {
   testing::TempDir dir;
   const std::string example = std::string(GUSTLOAD_SOURCE_DIR) + "/examples/synthetic/";
-  const auto run =
-      run_cli("psd --condition R240-09 --model 1 --wind file:" + example + "wind.csv --flight " +
-              example + "flight.csv --channel cg=nz_cg --segment-s 10 --csv " + dir.path("p.csv") +
-              " --plot " + dir.path("p.svg") + " --out " + dir.path("p.txt"));
+  const auto run = run_cli(
+      "psd --condition R240-09 --model 1 --wind file:" + example + "wind.csv --flight " + example +
+      "flight.csv --channel cg=nz_cg --segment-s 10 --csv " + dir.path("p.csv") + " --plot " +
+      dir.path("p.svg") + " --plot-wind " + dir.path("w.svg") + " --out " + dir.path("p.txt"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   std::ifstream txt(dir.path("p.txt"));
   const std::string text((std::istreambuf_iterator<char>(txt)), {});
@@ -97,6 +97,9 @@ TEST(CliPsd, TextCsvAndPlotOfAWindAndMeasuredChannels) {
   std::ifstream svg(dir.path("p.svg"));
   const std::string image((std::istreambuf_iterator<char>(svg)), {});
   EXPECT_NE(image.find("<svg"), std::string::npos);
+  std::ifstream wind_svg(dir.path("w.svg"));
+  const std::string wind_image((std::istreambuf_iterator<char>(wind_svg)), {});
+  EXPECT_NE(wind_image.find("(ft/s)^2/Hz"), std::string::npos);
 }
 
 TEST(CliPsd, BadOptionsNameTheOption) {
