@@ -35,7 +35,8 @@ class WelchAgainstScipy(unittest.TestCase):
                         top = n // 2
                         self.assertEqual(len(r.frequency), top - 1)
                         np.testing.assert_allclose(r.frequency, f[1:top], rtol=1e-14, atol=0)
-                        np.testing.assert_allclose(r.psd, p[1:top], rtol=1e-12, atol=0)  # measured: 2.5e-14
+                        # Measured: 2.5e-14 at worst.
+                        np.testing.assert_allclose(r.psd, p[1:top], rtol=1e-12, atol=0)
                         self.assertEqual(r.segment_samples, n)
                         self.assertEqual(r.window, window)
                         self.assertEqual(r.detrend, detrend)
