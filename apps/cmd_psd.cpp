@@ -151,7 +151,6 @@ std::string psd_text(const PsdResult& r, const std::string& command) {
                     TextTable::Align::right, 2});
       if (!s.sampled.empty()) table.column({"/model", "", "{:.3f}", 7});
     }
-    // Widths from the headers.
     for (std::size_t j : rows) {
       std::vector<TextTable::Cell> cells{frequency_in(u, f[j])};
       for (std::size_t i = first; i < last; ++i) {

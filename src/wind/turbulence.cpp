@@ -374,13 +374,9 @@ PsdEstimate welch_psd(std::span<const double> x, double h, const WelchOptions& o
     throw InputError(fmt::format(
         "Welch overlap {} of a segment: it must be at least 0 and less than 1 (100 %)", o.overlap));
   }
+  // overlap < 1: at most N - 1 samples shared, a step of at least one.
   const auto overlap_samples =
       static_cast<std::size_t>(std::floor(o.overlap * static_cast<double>(segment)));
-  if (overlap_samples >= segment) {
-    throw InputError(
-        fmt::format("Welch overlap {} of a segment of {} samples shares every sample: lower it",
-                    o.overlap, segment));
-  }
   if (!(std::isfinite(h) && h > 0)) {
     throw InputError(fmt::format("Welch estimate: sample interval {} s must be > 0", h));
   }

@@ -158,8 +158,7 @@ struct PsdEstimate {
 };
 
 /// InputError (naming the field: segment, overlap) for a segment of fewer than 8 samples or longer
-/// than x, an overlap outside [0, 1) or one that leaves a step of no sample; and for an x with a
-/// non-finite sample.
+/// than x, an overlap outside [0, 1), a dt_s <= 0, or an x with a non-finite sample.
 PsdEstimate welch_psd(std::span<const double> x, double dt_s, const WelchOptions& options);
 /// Hann, 50 % overlap, mean removed: welch_psd(x, dt_s, {segment}).
 PsdEstimate welch_psd(std::span<const double> x, double dt_s, std::size_t segment);
