@@ -142,6 +142,13 @@ class KeywordDefaultsAreTheCliDefaults(unittest.TestCase):
         self.expect("edr", "--window-s", [(gustload.edr_from_wind, None),
                                           (gustload.edr_from_acceleration, None)], "window_s")
 
+    def test_psd_keywords_are_psds_options(self):
+        psd = [(gustload.psd, None)]
+        self.expect("psd", "--window", psd, "window")
+        self.expect("psd", "--overlap", psd, "overlap_percent")
+        self.expect("psd", "--detrend", psd, "detrend")
+        self.expect("psd", "--frequency-unit", psd, "frequency_unit")
+
     def test_batch_keywords_are_batchs_options(self):
         batch = [(gustload.batch_files, None)]
         self.expect("batch", "--dt", batch, "dt_s")

@@ -19,6 +19,7 @@
 #include "gustload/analysis/edr.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/analysis/hazard.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/wind/wind.hpp"
@@ -64,7 +65,7 @@ void expect_text(const std::string& command, const std::string& option,
 
 TEST(CliDefaults, StudyOptionsAreStudyRequestsInEveryStudyCommand) {
   const StudyRequest q;
-  for (const std::string command : {"simulate", "cabin", "hazard", "report", "plot"}) {
+  for (const std::string command : {"simulate", "cabin", "hazard", "report", "plot", "psd"}) {
     expect_number(command, "--dt", q.dt_s);
     expect_text(command, "--wind", q.wind.text);
     expect_text(command, "--seed", std::to_string(q.seed));
@@ -89,6 +90,20 @@ TEST(CliDefaults, WindAndEdrOptionsAreWindContextsAndEdrOptions) {
   expect_number("edr", "--max-gap", wc.max_gap_s);
   expect_number("edr", "--window-s", EdrOptions{}.window_s);
   EXPECT_EQ(help_default("edr", "--dt"), std::nullopt);  // the record's own interval
+}
+
+TEST(CliDefaults, PsdOptionsAndTheBatchSummaryPercentilesAreTheLibrarys) {
+  const PsdOptions o;
+  expect_text("psd", "--window", welch_window_name(o.window));
+  expect_number("psd", "--overlap", o.overlap_percent);
+  expect_text("psd", "--detrend", detrend_name(o.detrend));
+  expect_text("psd", "--frequency-unit", frequency_unit_name(o.frequency_unit));
+  EXPECT_EQ(help_default("psd", "--segment-s"), std::nullopt);  // automatic
+  std::string percentiles;
+  for (double p : kDefaultSummaryPercentiles) {
+    percentiles += (percentiles.empty() ? "" : ",") + std::to_string(static_cast<int>(p));
+  }
+  EXPECT_EQ(help_default("batch", "--percentiles"), percentiles + " ...");  // CLI11's list mark
 }
 
 TEST(CliDefaults, BatchOptionsAreBatchFilesRequests) {
