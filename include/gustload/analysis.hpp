@@ -1,6 +1,7 @@
 // gustload/analysis: Analyses: validation and lag fit, certification gust loads, cabin envelope,
 // hazard, hazard maps of radar turbulence fields, EDR, wind derivation, batch runs over files.
 // Uses every layer below it.
+// hazard, EDR, wind derivation, batch runs over files, PSDs. Uses every layer below it.
 #pragma once
 
 #include "gustload/analysis/batch_files.hpp"
@@ -13,4 +14,5 @@
 #include "gustload/analysis/hazard.hpp"
 #include "gustload/analysis/hazard_map.hpp"
 #include "gustload/analysis/hazard_map_file.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/analysis/validation.hpp"

@@ -10,7 +10,7 @@ import numpy.typing as npt
 
 from .results import (BatchFilesResult, BatchStatistics, CabinEnvelope, CabinEnvelopeResult,
                       CabinHazardResult, DerivedWind, EdrEstimate, ErrorMetrics,
-                      ExceedanceResult, Forecast, HazardMapResult, HazardResult,
+                      ExceedanceResult, Forecast, HazardMapResult, HazardResult, PsdEstimate,
                       HazardRow, ReportStudy, StudyBlock, StudyResult, TunedGustResult,
                       TurbulenceLoadsResult, ValidationRow)
 
@@ -81,6 +81,9 @@ class Quantity:
     scan_angle: ClassVar[Quantity]
     load_level: ClassVar[Quantity]
     filter_order: ClassVar[Quantity]
+    psd_segment: ClassVar[Quantity]
+    psd_overlap: ClassVar[Quantity]
+    percentile: ClassVar[Quantity]
     def __init__(self, value: int) -> None: ...
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
@@ -861,7 +864,8 @@ def batch_files(aircraft: Aircraft, *, condition: str = ..., models: Sequence[Mo
                 stations: _StationsArg = ..., dt_s: float = ..., inputs: Sequence[str] = ...,
                 synthetic: int = ..., synthetic_wind: _WindArg = ..., duration_s: float = ...,
                 seed: int = ..., threads: int = ..., max_gap_s: float = ...,
-                progress: Optional[Callable[[int, int], object]] = ...) -> BatchFilesResult: ...
+                progress: Optional[Callable[[int, int], object]] = ...,
+                percentiles: Optional[Sequence[float]] = ...) -> BatchFilesResult: ...
 
 class StreamingEngine:
     def __init__(self, models: Union[DiscreteModel, Sequence[DiscreteModel]],
@@ -992,6 +996,9 @@ def edr_from_wind(wg_ftps: npt.ArrayLike, dt_s: float, true_airspeed_ftps: float
                   t0_s: float = ..., window_s: float = ...,
                   noise_floor: bool = ..., sampling: str = ...,
                   filter: Optional[str] = ...) -> EdrEstimate: ...
+def psd(x: npt.ArrayLike, dt_s: float, *, window: str = ..., segment_s: Optional[float] = ...,
+        segment_samples: Optional[int] = ..., overlap_percent: float = ...,
+        detrend: str = ..., frequency_unit: str = ...) -> PsdEstimate: ...
 def edr_from_acceleration(dn_g: npt.ArrayLike, dt_s: float, true_airspeed_ftps: float,
                           model: DiscreteModel, station_ft: float, *, t0_s: float = ...,
                           window_s: float = ..., noise_floor: bool = ..., sampling: str = ...,

@@ -65,7 +65,11 @@ void bind_quantity(py::module_& m) {
       .value("load_level", Quantity::load_level,
              "a level of an exceedance count, or its dead band, g")
       .value("filter_order", Quantity::filter_order,
-             "order N of a record's Butterworth filter (EDR sampling), count");
+             "order N of a record's Butterworth filter (EDR sampling), count")
+      .value("psd_segment", Quantity::psd_segment, "length of a Welch PSD segment, s")
+      .value("psd_overlap", Quantity::psd_overlap,
+             "overlap of consecutive Welch segments, % of a segment")
+      .value("percentile", Quantity::percentile, "a percentile of a distribution, %");
 
   py::class_<QuantityInfo>(m, "QuantityInfo", "One row of the quantity table.")
       .def_readonly("quantity", &QuantityInfo::quantity)

@@ -188,5 +188,6 @@ void bind_hazard_map(py::module_& m);
 /// hazard map, bind_hazard_map.cpp).
 py::object turbulence_loads_result(const TurbulenceLoadsResult& r);
 void bind_exceedance(py::module_& m);
+void bind_psd(py::module_& m);
 
 }  // namespace gustload::python

@@ -113,6 +113,12 @@ constexpr std::array kQuantities = {
     "levels y >= 0 are counted at +y (up) and -y (down); a larger load is a unit error"},
   QuantityInfo{Quantity::filter_order, "filter order", "", 1, 16, true,
     "recorders' anti-alias filters are of order 2-8; order 16 falls 96 dB an octave"},
+  QuantityInfo{Quantity::psd_segment, "Welch segment", "s", 1e-4, 1e7, false,
+    "8 samples at the smallest h to a segment of 115 days; it must also hold 8 samples of h"},
+  QuantityInfo{Quantity::psd_overlap, "Welch overlap", "%", 0, 99, false,
+    "0 (disjoint segments) to 99 %: each segment starts at least 1 % after the last"},
+  QuantityInfo{Quantity::percentile, "percentile", "%", 0, 100, false,
+    "0 (the least value) to 100 (the greatest)"},
 };
 // clang-format on
 

@@ -78,6 +78,9 @@ enum class Quantity {
   scan_angle,           ///< azimuth or elevation of a radar cell, deg
   load_level,           ///< a level of an exceedance count, or its dead band, g (>= 0)
   filter_order,         ///< order N of a record's Butterworth filter (sampling.hpp), count
+  psd_segment,          ///< length of a Welch PSD segment, s
+  psd_overlap,          ///< overlap of consecutive Welch segments, % of a segment
+  percentile,           ///< a percentile of a distribution, %
 };
 // clang-format on
 
