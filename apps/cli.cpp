@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -65,8 +67,9 @@ void Context::confirm(std::string_view message) const {
 
 void add_global_options(CLI::App& cmd, Context& ctx) {
   cmd.add_option("--aircraft", ctx.aircraft_path,
-                 "user aircraft TOML file (default: the built-in Boeing 757-200)")
-      ->check(CLI::ExistingFile);
+                 "user aircraft TOML file (default: the built-in Boeing 757-200); a missing or "
+                 "unreadable file is bad input (exit 1), as any input file")
+      ->check(non_empty_path_check());
   cmd.add_option("--format", ctx.format, "output format: text (tables, CSV) or json")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
@@ -92,6 +95,61 @@ void refuse_repeated_global_options(const CLI::App& app, const std::vector<Comma
   }
 }
 
+std::string_view option_for(Quantity q) {
+  // Where one option sets the quantity on every command that has it (docs/cli.md, Every option).
+  switch (q) {
+    case Quantity::time_step:
+      return "--dt";
+    case Quantity::duration:
+      return "--duration";
+    case Quantity::lag:
+      return "--lag";
+    case Quantity::station:
+      return "--station";
+    case Quantity::true_airspeed:
+      return "--airspeed";
+    case Quantity::max_gap:
+      return "--max-gap";
+    case Quantity::time_offset:
+      return "--time-offset";
+    case Quantity::threads:
+      return "--threads";
+    case Quantity::lag_grid_density:
+      return "--points-per-decade";
+    case Quantity::record_count:
+      return "--synthetic";
+    case Quantity::vane_offset:
+      return "--vane-offset-ft";
+    case Quantity::station_step:
+      return "--step-ft";
+    case Quantity::hazard_window:
+      return "--window-s";
+    case Quantity::edr_window:
+      return "--window-s";
+    case Quantity::load_threshold:
+      return "--thresholds";
+    case Quantity::alleviation_factor:
+      return "--fg";
+    case Quantity::gust_gradient:
+      return "--h-min/--h-max";
+    case Quantity::turbulence_scale:
+      return "--scale-ft";
+    case Quantity::frequency:
+      return "--max-frequency-hz";
+    default:
+      return "";
+  }
+}
+
+std::string option_hint(const CLI::App& command, Quantity q) {
+  const std::string_view option = option_for(q);
+  if (option.empty()) return {};
+  // "--h-min/--h-max": the command has the first.
+  const std::string first(option.substr(0, option.find('/')));
+  if (command.get_option_no_throw(first) == nullptr) return {};
+  return fmt::format(" (option {})", option);
+}
+
 CLI::Validator quantity_check(Quantity q) {
   const QuantityInfo& info = quantity_info(q);
   return CLI::Validator(
@@ -109,17 +167,6 @@ CLI::Validator quantity_check(Quantity q) {
       fmt::format("{} in {}", info.name, range_text(q)));
 }
 
-CLI::Validator non_empty_path_check() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        return text.empty() ? "an empty path: give a file or directory name" : "";
-      },
-      "PATH");
-}
-
-namespace {
-
-// --model N: exactly 1, 2, 3, 4 or 5 (CLI::Range said "Value 4.0 not in range 1 to 4" for 4.0).
 CLI::Validator model_number_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -129,6 +176,16 @@ CLI::Validator model_number_check() {
       },
       "1-5");
 }
+
+CLI::Validator non_empty_path_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "an empty path: give a file or directory name" : "";
+      },
+      "PATH");
+}
+
+namespace {
 
 // --seed N: CLI11 reads integers with strtoull, which wraps -1 to 2^64 - 1 and clamps 2^64.
 CLI::Validator seed_check() {
@@ -210,29 +267,36 @@ CLI::Option* add_seed_option(CLI::App& cmd, std::uint64_t& seed, std::string_vie
 
 CLI::Option* add_duration_option(CLI::App& cmd, double& duration_s, std::string_view help) {
   return cmd.add_option("--duration", duration_s, std::string(help))
-      ->check(quantity_check(Quantity::duration));
+      ->check(quantity_check(Quantity::duration))
+      ->capture_default_str();
 }
 
 CLI::Option* add_wind_option(CLI::App& cmd, std::string& wind, std::string_view help) {
   return cmd.add_option("--wind", wind, std::string(help));
 }
 
-void add_model_options(CLI::App& cmd, ModelOptions& o, bool required) {
+void add_model_options(CLI::App& cmd, ModelOptions& o, ModelOptionsForm form) {
   auto* m = cmd.add_option("--model", o.models,
-                           "model number 1-5 (repeatable; 5: Wagner and Kussner lift growth)")
+                           form.one ? "model number 1-5 (one; 5: Wagner and Kussner lift growth)"
+                                    : "model number 1-5 (repeatable; 5: Wagner and Kussner lift "
+                                      "growth)")
                 ->expected(1)
                 ->allow_extra_args(false)
                 ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
                 ->check(model_number_check());
-  if (required) m->required();
+  if (form.required) m->required();
   cmd.add_option("--lag", o.lags_per_s,
-                 "model 4 aerodynamic lag L, 1/s (repeatable: one model-4 series per value)")
+                 form.one ? "model 4 aerodynamic lag L, 1/s (one)"
+                          : "model 4 aerodynamic lag L, 1/s (repeatable: one model-4 series per "
+                            "value)")
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->check(quantity_check(Quantity::lag));
-  cmd.add_flag("--gravity", o.gravity,
-               "keep the -(g sin theta0) theta term of Eq. 6 (the paper sets theta0 = 0)");
+  auto* gravity =
+      cmd.add_flag("--gravity", o.gravity,
+                   "keep the -(g sin theta0) theta term of Eq. 6 (the paper sets theta0 = 0)");
+  if (!form.gravity) gravity->group("");  // hidden from --help
   cmd.add_option("--dof", o.dof,
                  "degrees of freedom: pitch-plunge (the paper's) or plunge (pitch frozen, theta = "
                  "q = 0: every station sees the c.g. load)")
@@ -250,7 +314,24 @@ std::vector<ModelSpec> ModelOptions::specs(const Context& ctx) const {
   auto add = [&](const ModelSpec& spec) {
     out.push_back(spec.with_dof(degrees).with_kussner_terms(kussner_terms));
   };
+  // A repeated --model or --lag would give identical columns: run it once, and say so.
+  std::vector<int> numbers;
   for (int number : models) {
+    if (std::find(numbers.begin(), numbers.end(), number) != numbers.end()) continue;
+    numbers.push_back(number);
+    const auto given = std::count(models.begin(), models.end(), number);
+    if (given > 1)
+      ctx.warn(fmt::format("--model {} is given {} times: it is run once", number, given));
+  }
+  std::vector<double> lags;
+  for (double lag : lags_per_s) {
+    if (std::find(lags.begin(), lags.end(), lag) != lags.end()) continue;
+    lags.push_back(lag);
+    const auto given = std::count(lags_per_s.begin(), lags_per_s.end(), lag);
+    if (given > 1)
+      ctx.warn(fmt::format("--lag {:g} is given {} times: it is run once", lag, given));
+  }
+  for (int number : numbers) {
     const ModelKind kind = model_kind_from_number(number);
     model5 = model5 || kind == ModelKind::unsteady_lift;
     if (kind == ModelKind::lagged_penetration) {
@@ -258,7 +339,7 @@ std::vector<ModelSpec> ModelOptions::specs(const Context& ctx) const {
       if (lags_per_s.empty()) {
         throw InputError("model 4 needs an aerodynamic lag: add --lag L (1/s), e.g. --lag 20");
       }
-      for (double lag : lags_per_s) add(ModelSpec::make(kind, lag, gravity));
+      for (double lag : lags) add(ModelSpec::make(kind, lag, gravity));
     } else {
       add(ModelSpec::make(kind, 0.0, gravity));
     }
@@ -341,12 +422,30 @@ void StreamedOutput::finish(const Context& ctx, std::string_view summary) {
 ProgressBar::ProgressBar(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled && ::isatty(STDERR_FILENO) == 1) {}
 
+std::string progress_text(std::string_view label, std::size_t done, std::size_t total,
+                          double elapsed_s) {
+  constexpr std::size_t width = 40;
+  const std::size_t shown = std::min(done, total);
+  const std::size_t filled = width * shown / std::max<std::size_t>(total, 1);
+  const std::size_t percent = 100 * shown / std::max<std::size_t>(total, 1);
+  std::string left;
+  if (shown > 0 && shown < total) {
+    const double seconds =
+        elapsed_s * static_cast<double>(total - shown) / static_cast<double>(shown);
+    left = seconds < 60 ? fmt::format(", {:.0f} s left", std::ceil(seconds))
+                        : fmt::format(", {:.0f} min left", std::ceil(seconds / 60));
+  }
+  return fmt::format("{} [{}{}] {:3d} % {}/{}{}", label, std::string(filled, '#'),
+                     std::string(width - filled, '.'), percent, done, total, left);
+}
+
 void ProgressBar::update(std::size_t done, std::size_t total) {
   if (!enabled_) return;
-  const int width = 40;
-  const int filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
-  print_stderr(fmt::format("\r{} [{}{}] {}/{}", label_, std::string(filled, '#'),
-                           std::string(width - filled, '.'), done, total));
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // Padded, so that a shorter line (the time left shrinking) leaves nothing of the last behind.
+  print_stderr(
+      fmt::format("\r{:<{}}", progress_text(label_, done, total, elapsed_s), label_.size() + 80));
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -71,6 +72,13 @@ void add_global_options(CLI::App& command, Context& ctx);
 /// silently).
 void refuse_repeated_global_options(const CLI::App& app, const std::vector<Command>& commands);
 
+/// The one mapping from a library quantity to the CLI option that sets it ("--fg" for the
+/// alleviation factor F_g), or "" when no option sets it. Messages about a quantity the user must
+/// give or change (QuantityError) end with the option (option_hint), where the command has it.
+std::string_view option_for(Quantity q);
+/// " (option --fg)" when the quantity's option is one of `command`'s, else "".
+std::string option_hint(const CLI::App& command, Quantity q);
+
 /// A CLI11 check applying the quantity's range (the library's message, prefixed by the option).
 CLI::Validator quantity_check(Quantity q);
 
@@ -91,6 +99,10 @@ decltype(auto) for_option(std::string_view option, Convert&& convert) {
 /// The --station values resolved on the aircraft (names or distances): InputError naming the
 /// option for an unknown name or a distance out of range, before a request is made of them.
 void check_stations(const Context& ctx, const std::vector<std::string>& stations);
+
+/// --model N: exactly 1, 2, 3, 4 or 5, in the project's words (CLI::Range said "Value 4.0 not in
+/// range 1 to 4" for 4.0).
+CLI::Validator model_number_check();
 
 /// A CLI11 check refusing a text with a control character (a title or label that reaches a
 /// generated file: require_no_control_characters in text.hpp).
@@ -117,7 +129,7 @@ CLI::Option* add_station_option(CLI::App& command, std::vector<std::string>& sta
 /// usage error, not wrapped or clamped).
 CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed,
                              std::string_view help = "random seed of a turbulence wind");
-/// --duration T (s).
+/// --duration T (s), its default the value `duration_s` holds (shown in --help).
 CLI::Option* add_duration_option(CLI::App& command, double& duration_s, std::string_view help);
 /// --wind SPEC (docs/wind.md), checked by WindSpec::parse when parsed.
 CLI::Option* add_wind_option(CLI::App& command, std::string& wind, std::string_view help);
@@ -134,7 +146,15 @@ struct ModelOptions {
   /// 2-term Kussner but no model 5).
   std::vector<ModelSpec> specs(const Context& ctx) const;
 };
-void add_model_options(CLI::App& command, ModelOptions& options, bool required = true);
+/// How a command takes the model options: `required` --model; `one` model and one --lag (edr:
+/// their help says so); `gravity`: whether --gravity is listed (tuned-gust and turbulence-loads
+/// refuse it, so their help leaves it out; given anyway, the library says why it is refused).
+struct ModelOptionsForm {
+  bool required = true;
+  bool one = false;
+  bool gravity = true;
+};
+void add_model_options(CLI::App& command, ModelOptions& options, ModelOptionsForm form = {});
 
 /// Whether --out names stdout: "" (no --out) or "-".
 inline bool is_stdout(const std::string& out) { return out.empty() || out == "-"; }
@@ -182,7 +202,12 @@ class ProgressBar {
   std::string label_;
   bool enabled_;
   bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
+/// One line of the bar: "LABEL [####....] 45 % 450/1000, 12 s left" (the time left from the rate
+/// so far: elapsed (total - done) / done; none before the first item is done).
+std::string progress_text(std::string_view label, std::size_t done, std::size_t total,
+                          double elapsed_s);
 
 /// The files a run reads (the given ones and those of file winds), for write_result's inputs.
 std::vector<std::string> input_files(const std::vector<WindSpec>& winds,

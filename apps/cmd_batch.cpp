@@ -165,9 +165,10 @@ Command register_batch_command(CLI::App& app, Context& ctx) {
       "peak and rms loads of many wind records (files, directories of *.csv, *.nc and *.npy, "
       "rows of .npy arrays, or N synthetic turbulence realizations) per model and station, on "
       "all cores");
-  cmd->add_option("inputs", o->inputs,
-                  "wind files (CSV, NetCDF, .npy arrays [records, samples] at --dt; docs/wind.md) "
-                  "or directories of them");
+  cmd->add_option(
+      "inputs", o->inputs,
+      "wind files (CSV, NetCDF, .npy arrays [records, samples]: a .npy carries no time, "
+      "so it needs --dt; docs/wind.md) or directories of them");
   add_condition_option(*cmd, o->condition);
   add_model_options(*cmd, o->models);
   add_station_option(*cmd, o->stations,
@@ -176,7 +177,8 @@ Command register_batch_command(CLI::App& app, Context& ctx) {
   CLI::Option* dt = add_dt_option(*cmd, o->dt_s);
   cmd->add_option("--synthetic", o->synthetic,
                   "N synthetic realizations of --wind, seeds --seed, --seed + 1, ...")
-      ->check(quantity_check(Quantity::record_count));
+      ->check(quantity_check(Quantity::record_count))
+      ->capture_default_str();
   add_wind_option(*cmd, o->wind, "wind spec of the synthetic records (docs/wind.md)")
       ->capture_default_str();
   add_duration_option(

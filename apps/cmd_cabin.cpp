@@ -12,7 +12,7 @@
 namespace gustload::cli {
 namespace {
 
-std::string envelope_text(const Aircraft& aircraft, const StudyResult& r,
+std::string envelope_text(const Aircraft& aircraft, const StudyResult& r, const CabinGrid& grid,
                           const std::vector<CabinEnvelope>& envelopes) {
   std::string out = fmt::format(
       "# gustload cabin: {} {}, wind {}, h = {} s; dn positive down (g), station d positive "
@@ -20,23 +20,35 @@ std::string envelope_text(const Aircraft& aircraft, const StudyResult& r,
       "of the envelope)\n",
       r.point.aircraft_name, r.point.condition_name, one_line(r.wind_description), r.dt_s);
   const int decimals = time_decimals(r.dt_s, r.t_s.empty() ? 0.0 : r.t_s.front());
+  // The grid's stations with the decimals of its step and ends and named stations (at most 0.01
+  // ft more: a corner).
+  int station_decimals = std::max(
+      {decimal_places(grid.step_ft), decimal_places(grid.from_ft), decimal_places(grid.to_ft)});
+  for (const Station& s : grid.named) {
+    if (s.d_ft >= grid.from_ft && s.d_ft <= grid.to_ft) {
+      station_decimals = std::max(station_decimals, decimal_places(s.d_ft));
+    }
+  }
   for (const CabinEnvelope& e : envelopes) {
     const auto& c = e.rms_quadratic_g2;
-    out += fmt::format("\n{}: rms(d)^2 = {} g^2 {:+} g^2/ft * d {:+} g^2/ft^2 * d^2\n",
+    // 6 significant digits: rms to 4 decimals of g over the cabin needs fewer.
+    out += fmt::format("\n{}: rms(d)^2 = {:.6g} g^2 {:+.6g} g^2/ft * d {:+.6g} g^2/ft^2 * d^2\n",
                        e.spec.label(), c[0], c[1], c[2]);
     TextTable table(TextTable::Units::in_header);
     table
         .column({"station", "ft", "", 12})  // the distance and '*' at a corner
         .column({"dn_max", "g", "{:.5f}", 10})
-        .column({"t_max", "s", "{:.6g}", 11})
+        .column({"t_max", "s", "", 11})
         .column({"dn_min", "g", "{:.5f}", 10})
-        .column({"t_min", "s", "{:.6g}", 11})
+        .column({"t_min", "s", "", 11})
         .column({"rms", "g", "{:.5f}", 9})
         .column({"name", "", "", 0, TextTable::Align::left, 2});
     for (const EnvelopeStation& s : e.stations) {
-      table.add_row({fmt::format("{:.6g}{}", s.station_ft, s.breakpoint ? '*' : ' '), s.dn_max_g,
-                     s.t_max_s, s.dn_min_g, s.t_min_s, s.rms_g,
-                     aircraft.station_name(s.station_ft)});
+      // A corner lies anywhere: its station to 0.01 ft (loads are linear between stations).
+      table.add_row({fmt::format("{:.{}f}{}", s.station_ft, s.breakpoint ? 2 : station_decimals,
+                                 s.breakpoint ? '*' : ' '),
+                     s.dn_max_g, time_text(s.t_max_s, decimals), s.dn_min_g,
+                     time_text(s.t_min_s, decimals), s.rms_g, aircraft.station_name(s.station_ft)});
     }
     out += table.str();
     const EnvelopeStation &hi = e.worst_max(), &lo = e.worst_min();
@@ -83,7 +95,7 @@ Command register_cabin_command(CLI::App& app, Context& ctx) {
             for (const auto& e : envelopes) listed += e.stations.size();
             write_result(ctx, *out,
                          ctx.json() ? to_json(r, envelopes) + "\n"
-                                    : envelope_text(ctx.aircraft(), r, envelopes),
+                                    : envelope_text(ctx.aircraft(), r, grid, envelopes),
                          fmt::format("{} model(s), {} .. {} ft, {} listed stations",
                                      envelopes.size(), grid.from_ft, grid.to_ft, listed),
                          input_files({request.wind}));

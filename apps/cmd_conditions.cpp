@@ -69,6 +69,10 @@ std::string conditions_text(const Aircraft& a, const std::vector<ConditionSummar
       [](const Row& r) { return fmt::format("{:.3f}", r.point.radius_of_gyration_ft); });
   row("K, g s/ft", [](const Row& r) { return fmt::format("{:.5f}", r.K_g_s_per_ft); });
   row("mu (mass parameter), -", [](const Row& r) { return fmt::format("{:.6g}", r.mu); });
+  // Frequencies in Hz, as everywhere the CLI prints one; rad/s beside it (the paper's unit).
+  row("Short period fn, Hz", [](const Row& r) {
+    return fmt::format("{:.4f}", r.short_period.natural_frequency_rad_per_s / (2 * units::kPi));
+  });
   row("Short period wn, rad/s", [](const Row& r) {
     return fmt::format("{:.4f}", r.short_period.natural_frequency_rad_per_s);
   });

@@ -15,6 +15,11 @@
 namespace gustload::cli {
 namespace {
 
+// The accuracy figures --help quotes, as docs/turbulence.md states them (its table, made by
+// EdrAccuracy.BiasAndScatterPerWindowLength; tests/cli checks the page holds these words).
+constexpr std::string_view kEdrWindowScatter = "10 % at 5 s, 7 % at 10 s, 4 % at 30 s, 3 % at 60 s";
+constexpr std::string_view kEdrNoiseFloorCost = "-5 % at 10 s, -2 % at 60 s";
+
 struct EdrCliOptions {
   std::string condition;
   std::string wind;
@@ -155,21 +160,23 @@ Command register_edr_command(CLI::App& app, Context& ctx) {
       ->check(non_empty_path_check());
   cmd->add_option("--channel", o->channel,
                   "STATION=COLUMN of the accelerometer record (e.g. cg=nz_cg)");
-  add_model_options(*cmd, o->models, false);
+  add_model_options(*cmd, o->models, {.required = false, .one = true});
   add_record_dt_option(*cmd, o->dt_s);
   add_duration_option(*cmd, o->duration_s,
                       "length of a synthetic wind, s (0: its natural length); truncates a file");
   add_seed_option(*cmd, o->seed);
   add_max_gap_option(*cmd, o->max_gap_s);
   cmd->add_option("--window-s", o->window_s,
-                  fmt::format("length of each EDR window, s (default {:g}: ~5 % scatter a window, "
-                              "docs/turbulence.md)",
-                              EdrOptions{}.window_s))
+                  fmt::format("length of each EDR window, s (default {:g}); one window's scatter: "
+                              "{} (docs/turbulence.md)",
+                              EdrOptions{}.window_s, kEdrWindowScatter))
       ->check(quantity_check(Quantity::edr_window))
       ->capture_default_str();
   cmd->add_flag("--noise-floor", o->noise_floor,
-                "fit a white sensor-noise floor with the turbulence (removes the noise bias of "
-                "light turbulence; -4 % bias and more scatter without noise: docs/turbulence.md)");
+                fmt::format("fit a white sensor-noise floor with the turbulence (removes the noise "
+                            "bias of light turbulence); on a clean record it biases EDR by {} "
+                            "(docs/turbulence.md)",
+                            kEdrNoiseFloorCost));
   add_out_option(*cmd, o->out, "the table, or JSON with --format json");
   return {cmd, [&ctx, o] { run_edr(ctx, *o); }};
 }

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "gustload/analysis/gust_loads.hpp"
 #include "gustload/base/text.hpp"
+#include "gustload/base/units.hpp"
 #include "gustload/io/output_file.hpp"
 #include "gustload/output/figure.hpp"
 #include "gustload/output/report.hpp"
@@ -39,7 +40,7 @@ std::shared_ptr<CertificationOptions> certification_options() {
 
 void add_certification_options(CLI::App& cmd, CertificationOptions& o) {
   add_condition_option(cmd, o.condition);
-  add_model_options(cmd, o.models);
+  add_model_options(cmd, o.models, {.gravity = false});
   add_station_option(cmd, o.stations, "station: a name or d ft from the c.g. (repeatable)");
   cmd.add_option("--speed", o.speed, "design speed: vc (reference gusts) or vd (half)")
       ->check(CLI::IsMember({"vc", "vd"}))
@@ -258,9 +259,19 @@ Command register_turbulence_loads_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--scale-ft", *scale, "von Karman scale length L, ft")
       ->check(quantity_check(Quantity::turbulence_scale))
       ->capture_default_str();
-  cmd->add_option("--max-frequency-hz", *cutoff,
-                  "cut-off frequency of the integrals, Hz, or 'none' (docs/gust-loads.md)")
-      ->check(CLI::IsMember({"none"}) | quantity_check(Quantity::frequency))
+  // One check, so that --help reads "F|none" and the range once (not "TEXT:({none}) OR (...)").
+  const CLI::Validator frequency = quantity_check(Quantity::frequency);
+  cmd->add_option(
+         "--max-frequency-hz", *cutoff,
+         fmt::format("cut-off frequency of the integrals, Hz ({} in {}), or 'none' "
+                     "(docs/gust-loads.md)",
+                     quantity_info(Quantity::frequency).name, range_text(Quantity::frequency)))
+      ->type_name("F|none")
+      ->check(CLI::Validator(
+          [frequency](std::string& text) {
+            return text == "none" ? std::string() : frequency(text);
+          },
+          ""))
       ->capture_default_str();
   cmd->add_option("--dt", *dt,
                   "integrate the triangle-hold model at this time step h (s) up to Nyquist")
@@ -272,7 +283,10 @@ Command register_turbulence_loads_command(CLI::App& app, Context& ctx) {
                               "FILE.svg/.png/.pdf (gnuplot)",
                               kPlotMaxFrequencyHz))
       ->check(non_empty_path_check());
-  return {cmd, [&ctx, o, scale, cutoff, dt, out, plot] {
+  auto rad_per_s = std::make_shared<bool>(false);
+  cmd->add_flag("--rad-per-s", *rad_per_s,
+                "--plot's frequency axis in rad/s (circular frequency w) instead of Hz");
+  return {cmd, [&ctx, o, scale, cutoff, dt, out, plot, rad_per_s] {
             auto request = certification_request<TurbulenceLoadsRequest>(ctx, *o);
             request.scale_ft = *scale;
             request.dt_s = *dt;
@@ -284,15 +298,21 @@ Command register_turbulence_loads_command(CLI::App& app, Context& ctx) {
             CertificationOutputs outputs(ctx, *out, *plot);
             const TurbulenceLoadsResult r = turbulence_loads(ctx.aircraft(), request);
             if (outputs.plot()) {
-              XYChart chart{"Circular frequency w, rad/s",
-                            "|H(jw)|^2 Phi(w), g^2/(ft/s)^2 per rad/s",
+              // In Hz unless --rad-per-s: f = w / 2 pi, and per Hz the integrand is 2 pi
+              // times the one per rad/s (the same area, A-bar^2).
+              const double per = *rad_per_s ? 1.0 : 2 * units::kPi;
+              XYChart chart{*rad_per_s ? "Circular frequency w, rad/s" : "Frequency f, Hz",
+                            *rad_per_s ? "|H(jw)|^2 Phi(w), g^2/(ft/s)^2 per rad/s"
+                                       : "|H(jw)|^2 Phi, g^2/(ft/s)^2 per Hz",
                             true,
                             true,
                             {}};
               for (const TurbulenceLoadsRow& row : r.rows) {
-                const TurbulenceIntegrand f = turbulence_integrand(
+                TurbulenceIntegrand f = turbulence_integrand(
                     ctx.aircraft(), request.condition, row.spec, row.station_ft, r.scale_ft,
                     r.max_frequency_hz.value_or(kPlotMaxFrequencyHz));
+                for (double& w : f.omega_rad_per_s) w /= per;
+                for (double& v : f.value) v *= per;
                 chart.series.push_back({series_label(row.spec, row.station_name, row.station_ft),
                                         f.omega_rad_per_s, f.value});
               }

@@ -26,26 +26,31 @@ struct HazardCliOptions {
   bool stations_given = false, grid_given = false;  // --station; --from, --to or --step-ft
 };
 
-std::string rows_text(const std::vector<HazardRow>& rows) {
+// Times with the decimals of the time grid, stations with those of the listed stations (one
+// column never mixes 20.1 and 20.12).
+std::string rows_text(const std::vector<HazardRow>& rows, int decimals) {
   using Align = TextTable::Align;
+  int station_decimals = 0;
+  for (const HazardRow& r : rows) {
+    station_decimals = std::max(station_decimals, decimal_places(r.station_ft));
+  }
   TextTable t(TextTable::Units::in_header);
   t.column({"model", "", "", 22, Align::left})
       .column({"station", "ft", "", 12})
       .column({"rms_max", "g", "{:.5f}", 12})
-      .column({"t_rms_max", "s", "{:.6g}", 12})
+      .column({"t_rms_max", "s", "", 12})
       .column({"win_max", "g", "{:.5f}", 12})
       .column({"win_min", "g", "{:.5f}", 12})
       .column({"peak|dn|", "g", "{:.5f}", 12})
-      .column({"t_peak", "s", "{:.6g}", 10})
+      .column({"t_peak", "s", "", 10})
       .column({"severity", "", "", 0, Align::left, 2});
   for (const HazardRow& r : rows) {
-    const std::string station = r.station_name.empty()
-                                    ? fmt::format("{}", r.station_ft)
-                                    : fmt::format("{} {}", r.station_name, r.station_ft);
-    const std::optional<double> t_rms_max =
-        std::isnan(r.rms_max_g) ? std::nullopt : std::optional(r.t_rms_max_s);
+    const std::string d = fmt::format("{:.{}f}", r.station_ft, station_decimals);
+    const std::string station = r.station_name.empty() ? d : r.station_name + " " + d;
+    const std::string t_rms_max =
+        std::isnan(r.rms_max_g) ? "-" : time_text(r.t_rms_max_s, decimals);
     t.add_row({r.spec.label(), station, r.rms_max_g, t_rms_max, r.window_max_g, r.window_min_g,
-               r.peak_abs_g, r.t_peak_s, r.severity.value_or("-")});
+               r.peak_abs_g, time_text(r.t_peak_s, decimals), r.severity.value_or("-")});
   }
   return t.str();
 }
@@ -75,6 +80,7 @@ void run_hazard(const Context& ctx, const HazardCliOptions& o) {
   if (!samples) check_output(r.t_s.size());
   ctx.warn(r.warnings);
   std::string json;
+  const int decimals = time_decimals(r.dt_s, r.t_s.empty() ? 0.0 : r.t_s.front());
   auto header = [&](double window_s, std::size_t samples) {
     return fmt::format(
         "# gustload hazard: {} {}, wind {}, h = {} s; trailing window {} s ({} samples); dn "
@@ -89,17 +95,20 @@ void run_hazard(const Context& ctx, const HazardCliOptions& o) {
     const CabinHazard c = cabin_hazard(r, *grid, options);
     if (ctx.json()) json = to_json(r, *grid, c);
     text = header(c.result.window_s, c.result.window_samples);
-    text += "\nworst zone per model (largest rms_max along the cabin):\n" + rows_text(c.worst);
-    text += fmt::format("\nalong the cabin ({} .. {} ft every {} ft):\n", grid->from_ft,
-                        grid->to_ft, grid->step_ft) +
-            rows_text(c.result.rows);
+    text += "\nworst zone per model (largest rms_max along the cabin):\n" +
+            rows_text(c.worst, decimals);
+    text += fmt::format(
+                "\nalong the cabin ({} .. {} ft, steps of {} ft from the c.g., and the named "
+                "stations):\n",
+                grid->from_ft, grid->to_ft, grid->step_ft) +
+            rows_text(c.result.rows, decimals);
     summary = fmt::format("{} model(s) x {} stations, window {} s", c.worst.size(),
                           c.result.rows.size() / std::max<std::size_t>(c.worst.size(), 1),
                           c.result.window_s);
   } else {
     const HazardResult h = hazard(r, options);
     if (ctx.json()) json = to_json(r, h);
-    text = header(h.window_s, h.window_samples) + rows_text(h.rows);
+    text = header(h.window_s, h.window_samples) + rows_text(h.rows, decimals);
     summary = fmt::format("{} series, window {} s", h.rows.size(), h.window_s);
   }
   write_result(ctx, o.out, ctx.json() ? json + "\n" : text, summary, input_files({request.wind}));

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "commands.hpp"
+#include "gustload/base/units.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/model/model_summary.hpp"
 #include "gustload/output/result_json.hpp"
@@ -78,10 +79,11 @@ std::string model_text(const ModelSummary& s, const Aircraft& aircraft, const Fl
   if (std::isnan(s.short_period.natural_frequency_rad_per_s)) {
     t += "  short period: none (no complex pole pair)\n";
   } else {
-    t += fmt::format("  short period{}: wn = {:.6g} rad/s, damping ratio = {:.6g}{}\n",
-                     s.table2_form ? "" : " (of H's poles)",
-                     s.short_period.natural_frequency_rad_per_s, s.short_period.damping_ratio,
-                     s.short_period.stable ? "" : " (UNSTABLE)");
+    t += fmt::format(
+        "  short period{}: wn = {:.6g} rad/s (fn = {:.6g} Hz), damping ratio = {:.6g}{}\n",
+        s.table2_form ? "" : " (of H's poles)", s.short_period.natural_frequency_rad_per_s,
+        s.short_period.natural_frequency_rad_per_s / (2 * units::kPi), s.short_period.damping_ratio,
+        s.short_period.stable ? "" : " (UNSTABLE)");
   }
   if (s.spec.has_lift_growth()) {
     std::vector<Complex> wagner;

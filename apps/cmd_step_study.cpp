@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "gustload/base/errors.hpp"
+#include "gustload/base/units.hpp"
 #include "gustload/io/output_file.hpp"
 #include "gustload/numerics/load_statistics.hpp"
 #include "gustload/output/result_json.hpp"
@@ -102,9 +103,10 @@ void run_step_study(const Context& ctx, const StepStudyArgs& args) {
       r.point.aircraft_name, r.point.condition_name, kGustFtps, kGustStartS, r.dt_s);
   t += fmt::format(
       "  density {:.4e} slug/ft^3, u0 = {} ft/s, K = {:.5f} g s/ft (model-1 peak K w_g = {:+.4f} "
-      "g), short period wn = {:.3f} rad/s, zeta = {:.3f}\n\n",
+      "g), short period fn = {:.4f} Hz (wn = {:.3f} rad/s), zeta = {:.3f}\n\n",
       r.point.density_slugft3, r.point.true_airspeed_ftps, c.K_g_s_per_ft,
-      c.K_g_s_per_ft * kGustFtps, sp.natural_frequency_rad_per_s, sp.damping_ratio);
+      c.K_g_s_per_ft * kGustFtps, sp.natural_frequency_rad_per_s / (2 * units::kPi),
+      sp.natural_frequency_rad_per_s, sp.damping_ratio);
   using Align = TextTable::Align;
   TextTable table(TextTable::Units::row, "  ");
   table.column({"model", "", "", 22, Align::left})

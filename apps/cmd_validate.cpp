@@ -110,6 +110,7 @@ std::string validate_text(const ValidationProblem& p, const std::vector<ModelSpe
       "h = {} s, time offset {} s (wind time = flight time + offset){}; dn positive down\n",
       p.wind().dt_s, p.time_offset_s(), p.remove_mean() ? ", window means removed" : "");
   out += synthetic_note(p);
+  const int decimals = time_decimals(p.wind().dt_s, wins.empty() ? 0.0 : wins.front().start_s);
   for (const auto& b : blocks) {
     out += fmt::format("\n{}, {}\n", b.title, b.unit);
     for (std::size_t w = 0; w < wins.size(); ++w) {
@@ -122,11 +123,12 @@ std::string validate_text(const ValidationProblem& p, const std::vector<ModelSpe
             {spec_title(s), "", "{:.4f}", static_cast<int>(col_width), TextTable::Align::right, 0});
       }
       out += table.header();
-      out +=
-          fmt::format("{:^{}}\n",
-                      fmt::format("{} {}-{} s ({} samples)", p.point().condition_name,
-                                  wins[w].start_s, wins[w].end_s, row_at(0, 0, w).metrics.samples),
-                      station_width + col_width * specs.size());
+      out += fmt::format(
+          "{:^{}}\n",
+          fmt::format("{} {}-{} s ({} samples)", p.point().condition_name,
+                      time_text(wins[w].start_s, decimals), time_text(wins[w].end_s, decimals),
+                      row_at(0, 0, w).metrics.samples),
+          station_width + col_width * specs.size());
       for (std::size_t c = 0; c < chans.size(); ++c) {
         std::vector<TextTable::Cell> cells{station_title(chans[c])};
         for (std::size_t s = 0; s < specs.size(); ++s) {
@@ -160,14 +162,49 @@ std::string fit_lag_text(const ValidationProblem& p, const LagFitOptions& lo,
                       r.value, in_g ? " g" : "",
                       r.at_bound ? "  (at a bound of the search range)" : "");
   body += synthetic_note(p);
-  if (r.local_minima_per_s.size() > 1) {
-    body += "local minima, best first [1/s]:";
-    for (double L : r.local_minima_per_s) body += fmt::format(" {:.4g}", L);
+  // A minimum at a bound of the search range is where the metric still falls beyond it, not a
+  // local minimum of the metric: at_bound says so above.
+  const auto at_bound = [&](double L) {
+    const double span = std::log(lo.max_lag_per_s / lo.min_lag_per_s);
+    return std::log(L / lo.min_lag_per_s) < 1e-3 * span ||
+           std::log(lo.max_lag_per_s / L) < 1e-3 * span;
+  };
+  std::vector<double> inner;
+  for (double L : r.local_minima_per_s) {
+    if (!at_bound(L)) inner.push_back(L);
+  }
+  if (inner.size() > 1 || (inner.size() == 1 && r.at_bound)) {
+    body += "local minima inside the range, best first [1/s]:";
+    for (double L : inner) body += fmt::format(" {:.4g}", L);
     body += "\n";
   }
-  body += fmt::format("\n{:>12}  {:>12}\n", "L [1/s]",
-                      fmt::format("{} [{}]", metric_name(r.metric), in_g ? "g" : "-"));
-  for (const auto& [L, v] : r.curve) body += fmt::format("{:>12.5g}  {:>12.6f}\n", L, v);
+  // The curve near the best L (within a factor of kNear), one point per grid step of the scan
+  // (the golden-section refinements between them left out) and the best: the whole curve is the
+  // JSON's.
+  constexpr double kNear = 2.0;
+  // (points at least 0.9 grid steps apart in ln L: the scan grid is uniform in ln L)
+  const double grid_step = std::pow(10.0, 0.9 / lo.points_per_decade);
+  TextTable table(TextTable::Units::in_header);
+  table.column({"L", "1/s", "{:.4g}", 12})
+      .column({metric_name(r.metric), in_g ? "g" : "", in_g ? "{:.5f}" : "{:.4f}", 14})
+      .column({"", "", "", 0, TextTable::Align::left, 2});
+  std::size_t shown = 0;
+  double last = 0;
+  bool best_shown = false;
+  for (const auto& [L, v] : r.curve) {
+    if (L < r.lag_per_s / kNear || L > r.lag_per_s * kNear) continue;
+    const bool best = L == r.lag_per_s && !best_shown;
+    if (!best && last > 0 && L / last < grid_step) continue;
+    table.add_row({L, v, best ? "best" : ""});
+    best_shown = best_shown || best;
+    last = L;
+    ++shown;
+  }
+  body += fmt::format(
+      "\nthe metric within a factor {:g} of the best L ({} of {} evaluations in "
+      "[{}, {}] 1/s; every one: --format json):\n",
+      kNear, shown, r.curve.size(), lo.min_lag_per_s, lo.max_lag_per_s);
+  body += table.str();
   return body;
 }
 
@@ -228,7 +265,7 @@ Command register_fit_lag_command(CLI::App& app, Context& ctx) {
   fit->add_option("--model", f->fit_model,
                   "the model whose L is fitted: 4, the only one with a lag (1-3 and 5 are refused: "
                   "model 5's lift growth has no L; compare it with `validate --model 5`)")
-      ->check(CLI::Range(1, 5))
+      ->check(model_number_check())
       ->capture_default_str();
   fit->add_flag("--gravity", f->gravity,
                 "keep the -(g sin theta0) theta term of Eq. 6 (the paper sets theta0 = 0)");

@@ -68,10 +68,12 @@ Command register_wind_command(CLI::App& app, Context& ctx) {
   auto* cmd = app.add_subcommand(
       "wind",
       "write a wind (step, ramp, sine, 1-cos, dryden, vonkarman, file:) as CSV, w_g positive down");
-  cmd->add_option("spec", o->spec,
-                  "wind spec: step:A@T, ramp:A@T0..T1, sine:A,F[@T], 1-cos:U,H[@T], "
-                  "dryden:SIGMA,L, vonkarman:SIGMA,L (or keywords: vonkarman:sigma=6,L=2500), "
-                  "file:PATH (docs/wind.md); ft/s, ft, s, Hz")
+  cmd->add_option(
+         "spec", o->spec,
+         "wind spec: step:A@T, ramp:A@T0..T1, sine:A,F[@T], 1-cos:U,H[@T], "
+         "dryden:SIGMA,L, vonkarman:SIGMA,L (or keywords: vonkarman:sigma=6,L=2500, or the "
+         "eddy dissipation rate: vonkarman:edr=0.3,L=2500, m^(2/3)/s), "
+         "file:PATH (docs/wind.md); ft/s, ft, s, Hz")
       ->required();
   add_out_option(*cmd, o->out, "CSV, or JSON with --format json");
   add_condition_option(*cmd, o->condition);

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "gustload/base/errors.hpp"
+#include "gustload/base/quantity.hpp"
 #include "gustload/base/suggest.hpp"
 #include "gustload/io/output_file.hpp"
 #include "gustload/version.hpp"
@@ -105,13 +106,13 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    // Styled as every other message ("gustload: error: ..."), not as CLI11 prints it; an unknown
+    // command or option gets the nearest name.
     const std::string hint = suggestion(app, commands, argc, argv);
-    if (!hint.empty()) {
-      gustload::cli::print_stderr(
-          fmt::format("gustload: {}\nRun with --help for more information.\n", hint));
-      return 2;
-    }
-    app.exit(e);
+    gustload::cli::print_stderr(
+        fmt::format("gustload: error: {}\nRun with --help for more "
+                    "information.\n",
+                    hint.empty() ? std::string(e.what()) : hint));
     return 2;
   }
   try {
@@ -120,6 +121,15 @@ int main(int argc, char** argv) {
       if (c.app->parsed()) c.run();
     }
     gustload::cli::finish_stdout();
+  } catch (const gustload::QuantityError& e) {
+    // The library names the quantity; the option that sets it is the CLI's to name.
+    const CLI::App* active = &app;
+    for (const auto& c : commands) {
+      if (c.app->parsed()) active = c.app;
+    }
+    gustload::cli::print_stderr(fmt::format("gustload: error: {}{}\n", e.what(),
+                                            gustload::cli::option_hint(*active, e.quantity())));
+    return 1;
   } catch (const gustload::InputError& e) {
     gustload::cli::print_stderr(fmt::format("gustload: error: {}\n", e.what()));
     return 1;

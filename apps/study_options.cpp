@@ -21,7 +21,8 @@ void add_study_options(CLI::App& cmd, StudyOptions& o) {
                                  fmt::join(StudyRequest{}.stations, " ")));
   add_dt_option(cmd, o.dt_s);
   add_wind_option(cmd, o.wind,
-                  "wind spec: step:A@T, vonkarman:sigma=S,L=L, file:PATH, ... (docs/wind.md); "
+                  "wind spec: step:A@T, vonkarman:sigma=S,L=L, vonkarman:edr=E,L=L, file:PATH, ... "
+                  "(docs/wind.md); "
                   "w_g positive down")
       ->capture_default_str();
   add_duration_option(cmd, o.duration_s,
@@ -168,10 +169,11 @@ std::string study_csv_header(const StudyResult& r) {
   return out;
 }
 
-void append_study_csv_rows(const StudyBlock& b, std::string& out) {
+// Times as grid_time writes them (base/text.hpp): "0.7", not "0.7000000000000001".
+void append_study_csv_rows(const StudyBlock& b, int decimals, std::string& out) {
   auto it = std::back_inserter(out);
   for (std::size_t k = 0; k < b.t_s.size(); ++k) {
-    fmt::format_to(it, "{},{}", b.t_s[k], b.wg_ftps[k]);
+    fmt::format_to(it, "{},{}", grid_time(b.t_s[k], decimals), b.wg_ftps[k]);
     for (const auto& y : b.dn_g) fmt::format_to(it, ",{}", y[k]);
     out += "\n";
   }
@@ -183,7 +185,7 @@ std::string study_csv(const StudyResult& r) {
   all.wg_ftps = r.wg_ftps;
   for (const auto& s : r.series) all.dn_g.push_back(s.dn_g);
   std::string out = study_csv_header(r);
-  append_study_csv_rows(all, out);
+  append_study_csv_rows(all, grid_time_decimals(r.dt_s, r.t_s.empty() ? 0.0 : r.t_s.front()), out);
   return out;
 }
 
@@ -197,9 +199,10 @@ void write_study_csv(const Context& ctx, const std::string& out, StudyStream& st
   ProgressBar progress(fmt::format("simulate {}", output.to_stdout() ? "-" : out),
                        !output.to_stdout());
   StudyBlock block;
+  const int decimals = grid_time_decimals(stream.setup().dt_s, stream.time_s(0));
   while (stream.next(kBlockSamples, block)) {
     text.clear();
-    append_study_csv_rows(block, text);
+    append_study_csv_rows(block, decimals, text);
     output.write(text);
     progress.update(stream.done(), stream.samples());
   }

@@ -9,25 +9,6 @@
 
 namespace gustload::cli {
 
-namespace {
-
-// Decimals of x as printed by a short decimal: the fewest d <= 9 with x 10^d whole to 1e-9.
-int decimals_of(double x) {
-  x = std::abs(x);
-  for (int d = 0; d < 9; ++d) {
-    const double scaled = x * std::pow(10.0, d);
-    if (std::abs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, scaled)) return d;
-  }
-  return 9;
-}
-
-}  // namespace
-
-int time_decimals(double dt_s, double t0_s) {
-  if (!std::isfinite(dt_s) || !std::isfinite(t0_s)) return 9;
-  return std::max(decimals_of(dt_s), decimals_of(t0_s));
-}
-
 std::string time_text(double t_s, int decimals) { return fmt::format("{:.{}f}", t_s, decimals); }
 
 TextTable& TextTable::column(Column c) {

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "gustload/base/text.hpp"
+
 namespace gustload::cli {
 
 /// Fixed decimals for times t_k = t0 + k h in human text: as many as h and t0 need (0.02 s: 2;
-/// 1e-4 s: 4), at most 9, so a table reads "31.22", never "31.220000000000002". CSV and JSON keep
-/// the shortest round-trip form (exact).
-int time_decimals(double dt_s, double t0_s = 0);
+/// 1e-4 s: 4), at most 9, so a table reads "31.22", never "31.220000000000002" (the rule of
+/// base/text.hpp: CSV and JSON print grid_time's shortest round-trip form).
+using gustload::time_decimals;
 /// t with `decimals` fixed decimals: "31.22".
 std::string time_text(double t_s, int decimals);
 

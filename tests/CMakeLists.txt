@@ -87,3 +87,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(Layers.NoIncludeRunsBackUp PROPERTIES LABELS unit)
 endif()
+
+# bench/compare configures its build folder from the tree it runs in, never a copied cache's
+# (tests/bench_compare_build_dir_test.cmake).
+add_test(NAME BenchCompare.CopiedBuildFolderIsConfiguredFromItsOwnTree
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bench-compare-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_compare_build_dir_test.cmake)
+set_tests_properties(BenchCompare.CopiedBuildFolderIsConfiguredFromItsOwnTree PROPERTIES LABELS unit)

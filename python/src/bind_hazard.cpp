@@ -67,7 +67,7 @@ void bind_hazard(py::module_& m) {
           py::gil_scoped_release release;
           r = run_study(aircraft, q);
           if (from_ft) {
-            c = cabin_hazard(r, CabinGrid{*from_ft, *to_ft, step_ft}, o);
+            c = cabin_hazard(r, *aircraft_cabin_grid(aircraft, from_ft, to_ft, step_ft), o);
           } else {
             h = hazard(r, o);
           }

@@ -84,6 +84,15 @@ class Hazard(unittest.TestCase):
                             step_ft=5.0, **ENCOUNTER)
         self.assertIn(r["worst"][0]["station_ft"], (-52.89, 65.21))
 
+    def test_cabin_grid_holds_the_cg_and_every_named_station_with_its_name(self):
+        # Issue 25: steps counted from the c.g. (-40, -20, 0, ...), the named stations merged in;
+        # before, -52.89, -32.89, ..., 47.11, 65.21 with no row at the c.g. and no names.
+        r = gustload.hazard(B757, models=[gustload.ModelSpec(1)], from_ft=-52.89, to_ft=65.21,
+                            step_ft=20.0, **ENCOUNTER)
+        rows = [(row["station_ft"], row["station"]) for row in r["rows"]]
+        self.assertEqual(rows, [(-52.89, "aft"), (-40.0, ""), (-20.0, ""), (0.0, "cg"),
+                                (20.0, ""), (40.0, ""), (60.0, ""), (65.21, "fwd")])
+
     def test_streaming_look_ahead_predicts_the_next_window(self):
         point = gustload.resolve(B757, "R240-09")
         engine = gustload.StreamingEngine.for_condition(point, [gustload.ModelSpec(4, 20.0)],

@@ -108,7 +108,7 @@ std::optional<CabinGrid> aircraft_cabin_grid(const Aircraft& aircraft,
     aft = std::min(aft, s.d_ft);
     forward = std::max(forward, s.d_ft);
   }
-  CabinGrid g{from_ft.value_or(aft), to_ft.value_or(forward), step_ft};
+  CabinGrid g{from_ft.value_or(aft), to_ft.value_or(forward), step_ft, aircraft.stations};
   if (!from_ft && !to_ft && !(g.to_ft > g.from_ft)) return std::nullopt;
   g.stations();  // the checks, with the library's messages
   return g;
@@ -133,23 +133,40 @@ std::vector<double> CabinGrid::stations() const {
         fmt::format("cabin envelope: the last station {} ft must lie forward of the first, {} ft",
                     to_ft, from_ft));
   }
-  const double count = std::floor((to_ft - from_ft) / step_ft * (1 + 1e-12)) + 1;
-  if (!(count + 1 <= static_cast<double>(kMaxCabinStations))) {
+  // The steps k s, counted from the c.g., strictly inside (D1, D2) (within 1e-9 s of an end it
+  // is that end).
+  const double k_first = std::ceil(from_ft / step_ft - 1e-9);
+  const double k_last = std::floor(to_ft / step_ft + 1e-9);
+  const double count = std::max(0.0, k_last - k_first + 1) + 3 + static_cast<double>(named.size());
+  if (!(count <= static_cast<double>(kMaxCabinStations))) {
     throw InputError(
         fmt::format("cabin envelope: {} ft to {} ft every {} ft is {:.3g} stations, more than {}",
                     from_ft, to_ft, step_ft, count, kMaxCabinStations));
   }
   std::vector<double> out;
-  const auto n = static_cast<std::size_t>(count);
-  out.reserve(n + 1);
+  out.reserve(static_cast<std::size_t>(count));
   out.push_back(from_ft);
-  for (std::size_t i = 1; i < n; ++i) {
-    // On a 1e-9 ft lattice, so -52.89 + 3 x 20 is 7.11, not 7.109999999999999.
-    const double d = std::round((from_ft + static_cast<double>(i) * step_ft) * 1e9) / 1e9;
-    if (d < to_ft - 1e-9 * step_ft) out.push_back(d);
-  }
   out.push_back(to_ft);
+  const double tolerance = 1e-9 * step_ft;
+  for (double k = k_first; k <= k_last; ++k) {
+    // On a 1e-9 ft lattice, so 3 x 2.37 is 7.11, not 7.109999999999999.
+    const double d = std::round(k * step_ft * 1e9) / 1e9;
+    if (d > from_ft + tolerance && d < to_ft - tolerance) out.push_back(d);
+  }
+  if (from_ft < 0 && to_ft > 0) out.push_back(0.0);
+  for (const Station& s : named) {
+    if (s.d_ft >= from_ft && s.d_ft <= to_ft) out.push_back(s.d_ft);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+std::string CabinGrid::name_at(double d_ft) const {
+  for (const Station& s : named) {
+    if (s.d_ft == d_ft) return s.name;
+  }
+  return d_ft == 0 ? "cg" : "";
 }
 
 CabinEnvelope cabin_envelope(const ModelSpec& spec, std::span<const double> y_cg,

@@ -94,7 +94,8 @@ CertificationCondition certification_condition(const Aircraft& aircraft,
         d.max_takeoff_weight_lbf, d.max_landing_weight_lbf, d.max_zero_fuel_weight_lbf,
         d.max_operating_altitude_ft, d.fg_sea_level());
   } else {
-    out.fg_source = "not given, and the aircraft file has no [certification] data";
+    // The same words for the built-in aircraft and a file (which is not named here).
+    out.fg_source = "not given, and the aircraft has no [certification] data";
   }
   return out;
 }

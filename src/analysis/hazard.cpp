@@ -237,6 +237,7 @@ CabinHazard cabin_hazard(const StudyResult& study, const CabinGrid& grid,
       HazardRow row = hazard_row(study.t_s, basis.at(d), out.result.window_samples, no_series);
       row.spec = m.spec;
       row.station_ft = d;
+      row.station_name = grid.name_at(d);
       const bool better =
           !worst || row.rms_max_g > worst->rms_max_g ||
           (row.rms_max_g == worst->rms_max_g && row.peak_abs_g > worst->peak_abs_g) ||

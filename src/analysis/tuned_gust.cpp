@@ -255,11 +255,18 @@ TunedGustResult tuned_gust(const Aircraft& aircraft, const TunedGustRequest& req
   out.condition = certification_condition(aircraft, request.condition, request.speed, request.fg);
   const CertificationCondition& cc = out.condition;
   if (!cc.fg) {
-    throw InputError(fmt::format(
-        "tuned gust: the flight profile alleviation factor F_g is unknown: give it (F_g in (0, 1]) "
-        "or add a [certification] table (max_takeoff_weight, max_landing_weight, "
-        "max_zero_fuel_weight, max_operating_altitude) to the aircraft file '{}'",
-        aircraft.source));
+    constexpr std::string_view table =
+        "a [certification] table (max_takeoff_weight, max_landing_weight, max_zero_fuel_weight, "
+        "max_operating_altitude)";
+    throw QuantityError(
+        Quantity::alleviation_factor,
+        fmt::format("tuned gust: the flight profile alleviation factor F_g is unknown: give F_g "
+                    "within {}, or {}",
+                    range_text(Quantity::alleviation_factor),
+                    aircraft.built_in()
+                        ? fmt::format("use an aircraft file with {} ({} has none)", table,
+                                      aircraft.description())
+                        : fmt::format("add {} to the aircraft file '{}'", table, aircraft.source)));
   }
   out.fg = *cc.fg;
   out.u_ref_eas_ftps = reference_gust_velocity_eas_ftps(cc.altitude_ft, cc.speed);

@@ -106,9 +106,9 @@ TurbulenceLoadsResult turbulence_loads(const Aircraft& aircraft,
     }
   }
   if (std::isfinite(cutoff)) out.max_frequency_hz = cutoff / (2 * kPi);
-  if (cc.fg) {
-    out.u_sigma_ref_tas_ftps = reference_turbulence_intensity_tas_ftps(cc.altitude_ft, cc.speed);
-  } else {
+  // U_sigma_ref depends on the altitude and the speed alone; U_sigma = U_sigma_ref F_g needs F_g.
+  out.u_sigma_ref_tas_ftps = reference_turbulence_intensity_tas_ftps(cc.altitude_ft, cc.speed);
+  if (!cc.fg) {
     out.notes.push_back(
         "F_g is unknown (neither given nor in the aircraft file): U_sigma and the design dn are "
         "null; A-bar and N0 do not depend on it");
@@ -143,12 +143,15 @@ TurbulenceLoadsResult turbulence_loads(const Aircraft& aircraft,
         gain2 = [&H](double w) { return std::norm(H(Complex(0, w))); };
       }
       if (std::isinf(cutoff) && power >= 1) {
-        throw InputError(fmt::format(
-            "turbulence loads: {} at station {} ft is improper (|H(jw)| grows like w: the gust's "
-            "rate w_g' reaches the load directly), so with the von Karman spectrum (~ w^(-5/3)) "
-            "the A-bar integral diverges: A-bar grows like w_c^(2/3) with the cut-off w_c; give "
-            "a cut-off frequency",
-            spec.label(), d));
+        throw QuantityError(Quantity::frequency,
+                            fmt::format("turbulence loads: {} at station {} ft is improper "
+                                        "(|H(jw)| grows like w: the gust's "
+                                        "rate w_g' reaches the load directly), so with the von "
+                                        "Karman spectrum (~ w^(-5/3)) "
+                                        "the A-bar integral diverges: A-bar grows like w_c^(2/3) "
+                                        "with the cut-off w_c; give "
+                                        "a cut-off frequency",
+                                        spec.label(), d));
       }
       TurbulenceLoadsRow row;
       row.spec = spec;
@@ -166,7 +169,7 @@ TurbulenceLoadsResult turbulence_loads(const Aircraft& aircraft,
               spectral_moments(gain2, psd, twice, power, breakpoints).a_bar;
         }
       }
-      if (out.u_sigma_ref_tas_ftps) {
+      if (out.u_sigma_ref_tas_ftps && cc.fg) {
         row.u_sigma_tas_ftps = *out.u_sigma_ref_tas_ftps * *cc.fg;
         row.design_dn_g = row.a_bar_g_per_ftps * *row.u_sigma_tas_ftps;
       }

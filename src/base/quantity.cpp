@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gustload/base/errors.hpp"
+#include "gustload/base/text.hpp"
 #include "gustload/base/units.hpp"
 
 namespace gustload {
@@ -110,6 +111,14 @@ constexpr std::array kQuantities = {
 
 std::string number_text(double v) { return fmt::format("{}", v); }
 
+// A bound as a person reads it: exact when 8 significant digits hold it (1e-05, 1000000), else 8
+// significant digits (the top of the standard atmosphere, 71 km: 232939.63 ft, not
+// 232939.63254593176).
+std::string bound_text(double v) {
+  const std::string short_form = fmt::format("{:.8g}", v);
+  return parse_finite_double(short_form) == v ? number_text(v) : short_form;
+}
+
 std::string unit_suffix(const QuantityInfo& q) {
   return q.unit.empty() ? std::string() : fmt::format(" {}", q.unit);
 }
@@ -133,7 +142,7 @@ bool in_range(Quantity q, double value) {
 
 std::string range_text(Quantity q) {
   const QuantityInfo& info = quantity_info(q);
-  return fmt::format("[{}, {}]{}", number_text(info.min), number_text(info.max), unit_suffix(info));
+  return fmt::format("[{}, {}]{}", bound_text(info.min), bound_text(info.max), unit_suffix(info));
 }
 
 std::string with_unit(Quantity q, double value) {

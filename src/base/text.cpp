@@ -107,4 +107,36 @@ std::string one_line(std::string_view text) {
   return out;
 }
 
+// The fewest d <= 9 with x 10^d whole to 1e-9.
+int decimal_places(double x) {
+  if (!std::isfinite(x)) return kMaxTimeDecimals;
+  x = std::abs(x);
+  for (int d = 0; d < kMaxTimeDecimals; ++d) {
+    const double scaled = x * std::pow(10.0, d);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-9 * std::max(1.0, scaled)) return d;
+  }
+  return kMaxTimeDecimals;
+}
+
+int time_decimals(double dt_s, double t0_s) {
+  if (!std::isfinite(dt_s)) return kMaxTimeDecimals;
+  const int start = std::isfinite(t0_s) ? decimal_places(t0_s) : kMaxTimeDecimals;
+  return std::max(decimal_places(dt_s), start < kMaxTimeDecimals ? start : 0);
+}
+
+int grid_time_decimals(double dt_s, double t0_s) {
+  if (!std::isfinite(dt_s) || !std::isfinite(t0_s)) return kMaxTimeDecimals;
+  return std::max(decimal_places(dt_s), decimal_places(t0_s));
+}
+
+double grid_time(double t_s, int decimals) {
+  if (decimals >= kMaxTimeDecimals || !std::isfinite(t_s)) return t_s;
+  // n = round(t 10^d) is a whole number, exact below 2^53; 10^d (d <= 8) is exact; so n / 10^d,
+  // correctly rounded, is the double nearest the decimal n 10^-d.
+  const double scale = std::pow(10.0, decimals);
+  const double n = std::round(t_s * scale);
+  if (!(std::abs(n) < 9007199254740992.0)) return t_s;
+  return n / scale;
+}
+
 }  // namespace gustload

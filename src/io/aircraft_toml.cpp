@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <initializer_list>
 #include <optional>
@@ -540,8 +542,12 @@ void refuse_parser_defect_characters(const std::string& path, const std::string&
 }
 
 Aircraft Loader::load() {
+  errno = 0;
   std::ifstream in(path_, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open the aircraft file for reading", path_));
+  if (!in) {
+    throw InputError(fmt::format("{}: cannot open the aircraft file for reading{}", path_,
+                                 errno != 0 ? fmt::format(": {}", std::strerror(errno)) : ""));
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw InputError(fmt::format("{}: cannot read the aircraft file", path_));

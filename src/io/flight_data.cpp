@@ -19,9 +19,11 @@
 namespace gustload {
 namespace {
 
-// The directives a flight-data file may carry.
+// The directives a flight-data file may carry, and those of them that set what the numbers mean
+// (a typo of one is an error: unknown_directive_warnings).
 constexpr std::string_view kKnownDirectives[] = {"acceleration", "acceleration positive",
                                                  "stations", "source", "condition"};
+constexpr std::string_view kMeaningDirectives[] = {"acceleration", "acceleration positive"};
 
 // The time column's factor to seconds.
 double time_unit_factor(const RecordReader& csv, std::size_t t_col) {
@@ -41,6 +43,52 @@ IndexLimits flight_time_limits(std::size_t t_col) {
   limits.unit = "s";
   limits.record = "a flight record";
   return limits;
+}
+
+// A record whose channel reads about +-1 g on average is a total load factor (level flight reads
+// 1 g), not an increment: read as one it would bias every comparison by 1 g (2 g with the wrong
+// sign). Within kLevelTolerance of 1 g it is refused unless the directives say what it is: the
+// kind ('# acceleration: total' or an explicit 'incremental', for a sustained 1 g manoeuvre) and,
+// for a total reading +1 g, the sign ('# acceleration positive: up'; the default is down).
+constexpr double kLevelTolerance = 0.05;
+
+void refuse_undeclared_level_reading(const FlightRecord& rec, bool kind_given, bool sign_given) {
+  if (kind_given && (!rec.total || sign_given)) return;
+  const double sign = rec.positive_up ? -1.0 : 1.0;  // dn = sign (reading - level)
+  const double level = rec.positive_up ? 1.0 : -1.0;
+  for (std::size_t c = 0; c < rec.dn_g.size(); ++c) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (double v : rec.dn_g[c]) {
+      if (std::isfinite(v)) sum += v, ++n;
+    }
+    if (n == 0) continue;
+    const double mean_dn = sum / static_cast<double>(n);
+    // The mean reading in g as the file records it.
+    const double reading = sign * mean_dn + (rec.total ? level : 0.0);
+    const FlightChannel& ch = rec.channels[c];
+    const std::string what = fmt::format("{}: column '{}' (station {}) reads {:+.3f} g on average",
+                                         rec.path, ch.column, ch.station, reading);
+    const char* up_or_down = reading > 0 ? "up" : "down";
+    if (!kind_given && std::abs(std::abs(reading) - 1.0) <= kLevelTolerance) {
+      throw InputError(fmt::format(
+          "{}: a total load factor (level flight reads 1 g), not an increment: read as one, it "
+          "would bias every load by {:+.0f} g. Add '# acceleration: total'{} to the file's "
+          "header, or '# acceleration: incremental' if it is an increment",
+          what, sign * (reading > 0 ? 1.0 : -1.0),
+          sign_given ? ""
+                     : fmt::format(" and '# acceleration positive: {}' (an accelerometer positive "
+                                   "{} reads {:+.0f} g in level flight)",
+                                   up_or_down, up_or_down, reading > 0 ? 1.0 : -1.0)));
+    }
+    if (kind_given && rec.total && !sign_given && std::abs(reading - 1.0) <= kLevelTolerance) {
+      throw InputError(fmt::format(
+          "{}: a total load factor positive up (+1 g in level flight): read as positive down "
+          "(the default), it would bias every load by +2 g. Add '# acceleration positive: up' to "
+          "the file's header (or '# acceleration positive: down' if it is)",
+          what));
+    }
+  }
 }
 
 }  // namespace
@@ -178,7 +226,7 @@ FlightRecord read_flight_data(const std::string& path, const std::vector<FlightC
     value.scale *= sign;
     if (rec.total) value.offset = -sign * level_reading_g;
   }
-  rec.warnings = csv.unknown_directive_warnings(kKnownDirectives);
+  rec.warnings = csv.unknown_directive_warnings(kKnownDirectives, kMeaningDirectives);
   rec.labelled_synthetic = csv.metadata_mentions("SYNTHETIC");
   ResampledRecord resampled = read_resampled(csv, spec);
   rec.rows = resampled.rows;
@@ -187,6 +235,8 @@ FlightRecord read_flight_data(const std::string& path, const std::vector<FlightC
   rec.first_index = resampled.first_index;
   rec.t0_s = resampled.first_output_time_s;
   rec.dn_g = std::move(resampled.values);
+  refuse_undeclared_level_reading(rec, csv.find_directive("acceleration") != nullptr,
+                                  csv.find_directive("acceleration positive") != nullptr);
   return rec;
 }
 

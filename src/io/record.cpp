@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <limits>
 
+#include "base/suggest_internal.hpp"
 #include "gustload/base/errors.hpp"
+#include "gustload/base/quantity.hpp"
 #include "gustload/base/suggest.hpp"
 #include "gustload/base/text.hpp"
 #include "gustload/io/csv.hpp"
@@ -103,7 +105,7 @@ std::string RecordReader::directive_location(const RecordDirective& d) const {
 }
 
 std::vector<std::string> RecordReader::unknown_directive_warnings(
-    std::span<const std::string_view> known) const {
+    std::span<const std::string_view> known, std::span<const std::string_view> meaning) const {
   // A recorder's header may carry dozens of its own directives: a directive with a known key
   // near it (a likely typo) is always named, of the others the first kListed, and the rest are
   // counted in one more warning.
@@ -114,6 +116,14 @@ std::vector<std::string> RecordReader::unknown_directive_warnings(
     const bool is_known = std::any_of(known.begin(), known.end(),
                                       [&](std::string_view k) { return ascii_iequals(k, d.key); });
     if (is_known) continue;
+    const std::optional<std::string> nearest = closest_match(d.key, known);
+    if (nearest && std::any_of(meaning.begin(), meaning.end(),
+                               [&](std::string_view k) { return ascii_iequals(k, *nearest); })) {
+      throw InputError(fmt::format(
+          "{}: directive '{}: {}' is not one gustload reads; did you mean '{}'? It sets what the "
+          "numbers mean (a sign, a reference or a unit), so it is not ignored: correct it",
+          directive_location(d), d.key, d.value, *nearest));
+    }
     const std::string suggestion = did_you_mean(d.key, known);
     if (suggestion.empty() && listed == kListed) {
       if (unlisted++ == 0) first_line = d.line;
@@ -216,9 +226,14 @@ void IndexCheck::add_checked(double index, double t_s) {
     }
     const double gap = t_s - previous_t_;
     if (gap > limits_.max_gap_s) {
-      record_.fail(col, fmt::format("gap of {:.6g} s since the previous row exceeds the gap limit "
-                                    "of {} s",
-                                    gap, limits_.max_gap_s));
+      // A QuantityError: the remedy may be a larger gap limit (the CLI names --max-gap).
+      try {
+        record_.fail(col, fmt::format("gap of {:.6g} s since the previous row exceeds the gap "
+                                      "limit of {} s",
+                                      gap, limits_.max_gap_s));
+      } catch (const InputError& e) {
+        throw QuantityError(Quantity::max_gap, e.what());
+      }
     }
     if ((t_s - first_t_) / limits_.dt_s >= limits_.max_samples) {
       record_.fail(col, fmt::format("the record would need more than {} samples at h = {} s",

@@ -46,10 +46,10 @@ namespace {
 void refuse_numeric_station_names(const Aircraft& a) {
   for (const Station& s : a.stations) {
     if (station_name_reads_as_distance(s.name)) {
-      throw InputError(fmt::format(
-          "aircraft '{}' ({}): station '{}' (d = {} ft): a station name must not be a number, "
-          "which means a distance d in ft wherever a station is given: rename it",
-          a.name, a.source, s.name, s.d_ft));
+      throw InputError(
+          fmt::format("{}: station '{}' (d = {} ft): a station name must not be a number, "
+                      "which means a distance d in ft wherever a station is given: rename it",
+                      a.description(), s.name, s.d_ft));
     }
   }
 }
@@ -95,9 +95,8 @@ struct FieldCheck {
   const Aircraft& a;
   const FlightCondition& c;
   double operator()(Quantity q, double value, std::string_view field) const {
-    return check_quantity(
-        q, value,
-        fmt::format("aircraft '{}' ({}), condition '{}', {}: ", a.name, a.source, c.name, field));
+    return check_quantity(q, value,
+                          fmt::format("{}, condition '{}', {}: ", a.description(), c.name, field));
   }
 };
 
@@ -122,9 +121,9 @@ FlightPoint resolve(const Aircraft& a, const FlightCondition& c) {
     p.density_slugft3 =
         standard_density_slugft3(check(Quantity::altitude, *c.altitude_ft, "altitude"));
   } else {
-    throw InputError(fmt::format(
-        "aircraft '{}' ({}), condition '{}': give either altitude (ft) or density (slug/ft^3)",
-        a.name, a.source, c.name));
+    throw InputError(
+        fmt::format("{}, condition '{}': give either altitude (ft) or density (slug/ft^3)",
+                    a.description(), c.name));
   }
   const std::optional<double> inertia =
       c.pitch_inertia_slugft2 ? c.pitch_inertia_slugft2 : a.pitch_inertia_slugft2;
@@ -137,8 +136,7 @@ FlightPoint resolve(const Aircraft& a, const FlightCondition& c) {
     p.pitch_inertia_slugft2 = p.mass_slug * p.radius_of_gyration_ft * p.radius_of_gyration_ft;
   } else {
     throw InputError(fmt::format(
-        "aircraft '{}' ({}): give either pitch_inertia (slug ft^2) or radius_of_gyration (ft)",
-        a.name, a.source));
+        "{}: give either pitch_inertia (slug ft^2) or radius_of_gyration (ft)", a.description()));
   }
   const auto& d = c.derivatives;
   p.derivatives = d;
@@ -155,11 +153,22 @@ FlightPoint resolve(const Aircraft& aircraft, std::string_view condition_name) {
   return resolve(aircraft, aircraft.condition(condition_name));
 }
 
+namespace {
+constexpr std::string_view kBuiltInSource = "built-in (Buck & Newman 2006, Tables 1 and 3)";
+}  // namespace
+
+bool Aircraft::built_in() const { return source == kBuiltInSource; }
+
+std::string Aircraft::description() const {
+  return built_in() ? fmt::format("the built-in {} (Buck & Newman 2006, Tables 1 and 3)", name)
+                    : fmt::format("aircraft '{}' (file '{}')", name, source);
+}
+
 const Aircraft& boeing_757_200() {
   static const Aircraft aircraft = [] {
     Aircraft a;
     a.name = "B757-200";
-    a.source = "built-in (Buck & Newman 2006, Tables 1 and 3)";
+    a.source = std::string(kBuiltInSource);
     a.wing_area_ft2 = 1951.0;
     a.mean_aerodynamic_chord_ft = 16.0 + 7.7 / 12.0;  // 16 ft 7.7 in
     a.pitch_inertia_slugft2 = 4.661e6;

@@ -125,9 +125,10 @@ void add_certification_tables(json& tables, const ReportStudy& rs) {
           "von Karman, L = {} ft, cut-off {} Hz, continuous H(jw); design dn = A-bar U_sigma{}. "
           "docs/gust-loads.md.",
           num(r.scale_ft), num(*r.max_frequency_hz),
-          r.u_sigma_ref_tas_ftps ? fmt::format(", U_sigma = {} ft/s TAS",
-                                               num(*r.u_sigma_ref_tas_ftps * *r.condition.fg))
-                                 : " (no F_g: none)");
+          r.u_sigma_ref_tas_ftps && r.condition.fg
+              ? fmt::format(", U_sigma = {} ft/s TAS",
+                            num(*r.u_sigma_ref_tas_ftps * *r.condition.fg))
+              : " (no F_g: none)");
       TunedGustRequest g;
       g.condition = rs.condition->name;
       g.models = specs;

@@ -331,8 +331,11 @@ std::optional<double> WindSpec::natural_duration_s(double V) const {
 }
 
 std::optional<double> WindSeries::recorded_airspeed_ftps() const {
+  // `gustload wind` writes "true airspeed", derive-wind "mean true airspeed" (the airspeed its
+  // distances were computed with): either is the airspeed the wind's times belong to.
   for (const auto& [key, value] : directives) {
-    if (ascii_lower(key) != "true airspeed") continue;
+    const std::string k = ascii_lower(key);
+    if (k != "true airspeed" && k != "mean true airspeed") continue;
     // "771 ft/s" or "235 m/s"
     const std::size_t space = value.find(' ');
     const auto v = parse_finite_double(value.substr(0, space));
@@ -474,8 +477,10 @@ void append_wind_csv_rows(const WindSeries& wind, std::size_t first, std::size_t
                           std::string& out) {
   auto it = std::back_inserter(out);
   const std::size_t end = std::min(first + count, wind.wg_ftps.size());
+  // Times as grid_time writes them (base/text.hpp): "0.7", not "0.7000000000000001".
+  const int decimals = grid_time_decimals(wind.dt_s, wind.t0_s);
   for (std::size_t k = first; k < end; ++k) {
-    fmt::format_to(it, "{},{}\n", wind.time_s(k), wind.wg_ftps[k]);
+    fmt::format_to(it, "{},{}\n", grid_time(wind.time_s(k), decimals), wind.wg_ftps[k]);
   }
 }
 

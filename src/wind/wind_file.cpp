@@ -23,6 +23,9 @@ constexpr std::string_view kKnownDirectives[] = {
     // written by derive-wind (derive_wind.hpp)
     "gustload derive-wind", "formula", "channels", "interpolated", "vane offset",
     "mean true airspeed"};
+// Those that set what the numbers mean (a typo of one is an error: unknown_directive_warnings).
+constexpr std::string_view kMeaningDirectives[] = {"wg positive", "true airspeed",
+                                                   "mean true airspeed", "sample interval"};
 
 // --duration truncates a file wind, or warns that the file is shorter.
 void truncate_to_duration(WindSeries& w, const std::string& path, const WindContext& context) {
@@ -170,7 +173,9 @@ WindSeries read_wind_file(const std::string& path, const WindContext& context) {
   for (const auto& d : csv.directives()) out.directives.emplace_back(d.key, d.value);
   // The airspeed the wind was made at (airspeed_mismatch_warning compares it with the study's):
   // a value that does not read as one would silently lose that check.
-  if (const RecordDirective* d = csv.find_directive("true airspeed")) {
+  const RecordDirective* airspeed = csv.find_directive("true airspeed");
+  if (airspeed == nullptr) airspeed = csv.find_directive("mean true airspeed");
+  if (const RecordDirective* d = airspeed) {
     const std::optional<double> V = out.recorded_airspeed_ftps();
     if (!V || !in_range(Quantity::true_airspeed, *V)) {
       throw InputError(fmt::format(
@@ -179,7 +184,7 @@ WindSeries read_wind_file(const std::string& path, const WindContext& context) {
           csv.directive_location(*d), d->value, range_text(Quantity::true_airspeed)));
     }
   }
-  out.warnings = csv.unknown_directive_warnings(kKnownDirectives);
+  out.warnings = csv.unknown_directive_warnings(kKnownDirectives, kMeaningDirectives);
   out.labelled_synthetic = csv.metadata_mentions("SYNTHETIC");
   truncate_to_duration(out, path, context);
   return out;

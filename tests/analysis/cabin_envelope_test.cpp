@@ -173,11 +173,34 @@ TEST(CabinEnvelope, BadGridsAndSeriesAreRefused) {
   EXPECT_THROW(e.max_at(2), InputError);
 }
 
-TEST(CabinEnvelope, GridIncludesTheLastStationOffTheStep) {
+// Issue 25: the steps are counted from the c.g. (before, from the first station: -52.89, -42.89,
+// ..., 57.11, 65.21, with no row at the c.g.).
+TEST(CabinEnvelope, GridStepsAreCountedFromTheCgBetweenBothEnds) {
   const std::vector<double> s = CabinGrid{-52.89, 65.21, 10}.stations();
-  ASSERT_EQ(s.size(), 13u);  // -52.89, -42.89, ..., 57.11, and 65.21
-  EXPECT_DOUBLE_EQ(s[1], -42.89);
+  ASSERT_EQ(s.size(), 14u);  // -52.89, -50, -40, ..., 0, ..., 60, and 65.21
+  EXPECT_EQ(s.front(), -52.89);
+  EXPECT_EQ(s[1], -50.0);
+  EXPECT_EQ(s[6], 0.0);
+  EXPECT_EQ(s[12], 60.0);
   EXPECT_EQ(s.back(), 65.21);
+  // On the 1e-9 ft lattice: 3 x 2.37 is 7.11, not 7.109999999999999.
+  const std::vector<double> fine = CabinGrid{0.5, 8, 2.37}.stations();
+  EXPECT_EQ(fine, (std::vector<double>{0.5, 2.37, 4.74, 7.11, 8}));
+}
+
+TEST(CabinEnvelope, AircraftGridHoldsEveryNamedStationAndTheCgWithTheirNames) {
+  const std::optional<CabinGrid> grid = aircraft_cabin_grid(boeing_757_200(), -60.0, 70.0, 25);
+  ASSERT_TRUE(grid.has_value());
+  // -60, -50, -25, 0, 25, 50, 70 and the B757's aft (-52.89) and fwd (+65.21) stations.
+  EXPECT_EQ(grid->stations(), (std::vector<double>{-60, -52.89, -50, -25, 0, 25, 50, 65.21, 70}));
+  EXPECT_EQ(grid->name_at(-52.89), "aft");
+  EXPECT_EQ(grid->name_at(65.21), "fwd");
+  EXPECT_EQ(grid->name_at(0), "cg");
+  EXPECT_EQ(grid->name_at(25), "");
+  // A named station outside [D1, D2] stays out.
+  const std::vector<double> inner =
+      aircraft_cabin_grid(boeing_757_200(), -10.0, 10.0, 5)->stations();
+  EXPECT_EQ(inner, (std::vector<double>{-10, -5, 0, 5, 10}));
 }
 
 }  // namespace

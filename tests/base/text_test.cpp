@@ -80,5 +80,24 @@ TEST(Text, AsciiIequalsIsTheComparisonOfLowerCaseCopies) {
   EXPECT_TRUE(ascii_iequals("", ""));
 }
 
+// Issue 25: the times of a grid as files print them (docs/cli.md, Numbers a person reads).
+TEST(Text, GridTimesAreTheGridsDecimalsAsTheNearestDouble) {
+  // 7 x 0.1 and 20614 x 0.01 are not the decimals 0.7 and 206.14 in doubles.
+  ASSERT_NE(7 * 0.1, 0.7);
+  ASSERT_NE(20614 * 0.01, 206.14);
+  EXPECT_EQ(grid_time(7 * 0.1, grid_time_decimals(0.1, 0)), 0.7);
+  EXPECT_EQ(grid_time(20614 * 0.01, grid_time_decimals(0.01, 0)), 206.14);
+  EXPECT_EQ(grid_time(0.005 + 3 * 0.01, grid_time_decimals(0.01, 0.005)), 0.035);
+  // A step or start that is no short decimal: the computed double, unchanged.
+  EXPECT_EQ(grid_time_decimals(1.0 / 3, 0), kMaxTimeDecimals);
+  EXPECT_EQ(grid_time(7.0 / 3, grid_time_decimals(1.0 / 3, 0)), 7.0 / 3);
+  const double start = 0.025974739206308477;
+  EXPECT_EQ(grid_time(start + 0.02, grid_time_decimals(0.02, start)), start + 0.02);
+  // Human text: that start adds no decimals (time_text rounds to h's).
+  EXPECT_EQ(time_decimals(0.02, start), 2);
+  EXPECT_EQ(time_decimals(0.02, 0.005), 3);
+  EXPECT_EQ(time_decimals(1e-4), 4);
+}
+
 }  // namespace
 }  // namespace gustload

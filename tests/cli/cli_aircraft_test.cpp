@@ -174,10 +174,7 @@ TEST(CliAircraft, SiExampleGivesTheBuiltInConditionsWithinRounding) {
                     without_source(nlohmann::json::parse(built_in.out)), 1e-12);
 }
 
-TEST(CliAircraft, MissingFileIsAUsageError) {
-  const CliResult r = run_cli("--aircraft /nonexistent/gustload.toml conditions");
-  EXPECT_EQ(r.exit_code, 2) << r.err;  // CLI11's ExistingFile check on --aircraft
-  EXPECT_NE(r.err.find("/nonexistent/gustload.toml"), std::string::npos) << r.err;
-}
+// A missing --aircraft file: CliNewcomer.MissingAircraftFileIsBadInputLikeAnyInputFile (exit 1,
+// as for any input file; it was a usage error, exit 2, before issue 25).
 
 }  // namespace

@@ -71,6 +71,10 @@ TEST(CliDefaults, StudyOptionsAreStudyRequestsInEveryStudyCommand) {
     expect_number(command, "--max-gap", q.max_gap_s);
   }
   expect_number("model", "--dt", q.dt_s);  // the h a study runs the model at
+  // Issue 25: shown too (they were not).
+  for (const std::string command : {"simulate", "cabin", "hazard", "report", "plot"}) {
+    expect_number(command, "--duration", q.duration_s);
+  }
 }
 
 TEST(CliDefaults, CabinGridAndHazardWindowAreTheLibrarys) {
@@ -88,6 +92,8 @@ TEST(CliDefaults, WindAndEdrOptionsAreWindContextsAndEdrOptions) {
   expect_text("edr", "--seed", std::to_string(wc.seed));
   expect_number("edr", "--max-gap", wc.max_gap_s);
   expect_number("edr", "--window-s", EdrOptions{}.window_s);
+  expect_number("wind", "--duration", wc.duration_s);  // shown since issue 25
+  expect_number("edr", "--duration", wc.duration_s);
   EXPECT_EQ(help_default("edr", "--dt"), std::nullopt);  // the record's own interval
 }
 
@@ -98,6 +104,8 @@ TEST(CliDefaults, BatchOptionsAreBatchFilesRequests) {
   expect_text("batch", "--seed", std::to_string(q.seed));
   expect_text("batch", "--threads", std::to_string(q.threads));
   expect_number("batch", "--max-gap", q.max_gap_s);
+  expect_number("batch", "--duration", q.duration_s);  // shown since issue 25
+  expect_text("batch", "--synthetic", std::to_string(q.synthetic));
 }
 
 TEST(CliDefaults, ValidationAndLagFitOptionsAreTheLibrarys) {

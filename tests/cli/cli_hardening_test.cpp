@@ -237,10 +237,12 @@ TEST(CliHardening, SilentOdditiesNowWarn) {
       << r.err;
   const std::string typo =
       dir.write("typo.csv", "# wg positiv: up\nt [s], wg [ft/s]\n0, 1\n0.02, 1\n");
+  // Issue 25: a typo of the sign directive is an error now, not a warning (the sign stayed down);
+  // CliNewcomer.MisspeltSignDirectiveIsAnErrorNamingTheNearestOne checks the message.
   r = run_cli("simulate --model 1 --wind file:" + quoted(typo));
-  EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.err.find("typo.csv, line 1: directive 'wg positiv: up' is not one gustload reads: "
-                       "ignored (did you mean 'wg positive'?)"),
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("typo.csv, line 1: directive 'wg positiv: up' is not one gustload reads; "
+                       "did you mean 'wg positive'?"),
             std::string::npos)
       << r.err;
   // A wind made at R191-06's airspeed validated at R240-09's: the file header records it.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "gustload/base/text.hpp"
 #include "gustload/engine/study.hpp"
 
 namespace {
@@ -27,10 +28,11 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-TEST(CliSimulate, HumanTextRoundsTimesWhileTheCsvKeepsThemExact) {
-  // t_1561 = 1561 * 0.02 s is the double 31.220000000000002 (shortest round-trip form): the CSV
-  // must keep it (it reads back exactly); the confirmation, human text, prints as many decimals
-  // as h = 0.02 s has (apps/text_table.hpp, time_decimals).
+TEST(CliSimulate, HumanTextRoundsTimesWhileTheCsvWritesTheGridsDecimal) {
+  // t_1561 = 1561 * 0.02 s is the double 31.220000000000002: the CSV writes the grid's time, the
+  // decimal 31.22 (issue 25: grid_time, base/text.hpp; before, the double's shortest round-trip
+  // form); the confirmation, human text, prints as many decimals as h = 0.02 s has
+  // (apps/text_table.hpp, time_decimals).
   const TempDir dir;
   const std::string csv = dir.path("loads.csv");
   const auto r = run_cli(
@@ -42,14 +44,14 @@ TEST(CliSimulate, HumanTextRoundsTimesWhileTheCsvKeepsThemExact) {
   EXPECT_EQ(r.err.find("31.220000000000002"), std::string::npos) << r.err;
   const auto lines = lines_of(read_file(csv));
   ASSERT_FALSE(lines.empty());
-  EXPECT_EQ(lines.back().substr(0, lines.back().find(',')), "31.220000000000002");
+  EXPECT_EQ(lines.back().substr(0, lines.back().find(',')), "31.22");
 }
 
 TEST(CliSimulate, StreamedCsvHoldsTheOneShotStudyAcrossBlockBoundaries) {
   // 150001 samples: three blocks of 65536 and a partial one. Model 4 at h = 1e-3 s runs in the
   // delta form, model 1 as its difference equation. Every row must be the library's one-shot
-  // run_study values in shortest round-trip form (the CSV's number format), which pins both the
-  // state carried across blocks and the block joins.
+  // run_study values in shortest round-trip form (the CSV's number format; the times as the grid's
+  // decimals, grid_time), which pins both the state carried across blocks and the block joins.
   const TempDir dir;
   const std::string csv = dir.path("loads.csv");
   const std::string options =
@@ -77,7 +79,9 @@ TEST(CliSimulate, StreamedCsvHoldsTheOneShotStudyAcrossBlockBoundaries) {
   EXPECT_EQ(lines[1],
             "t [s],wg [ft/s],dn_m1_cg [g],dn_m1_fwd [g],dn_m4_L20_cg [g],dn_m4_L20_fwd [g]");
   for (std::size_t k = 0; k < whole.t_s.size(); ++k) {
-    std::string expected = fmt::format("{},{}", whole.t_s[k], whole.wg_ftps[k]);
+    std::string expected = fmt::format(
+        "{},{}", gustload::grid_time(whole.t_s[k], gustload::grid_time_decimals(0.001, 0)),
+        whole.wg_ftps[k]);
     for (const auto& s : whole.series) expected += fmt::format(",{}", s.dn_g[k]);
     ASSERT_EQ(lines[2 + k], expected) << "sample " << k;
   }

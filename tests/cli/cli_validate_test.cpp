@@ -82,7 +82,8 @@ TEST(CliValidate, TextTableIsLaidOutLikeTable4) {
             std::string::npos);
   EXPECT_NE(r.out.find("Fuselage station"), std::string::npos);
   EXPECT_NE(r.out.find("Model 4 L=20"), std::string::npos);
-  EXPECT_NE(r.out.find("R240-09 20-30 s (501 samples)"), std::string::npos) << r.out;
+  // The window's times with h = 0.02 s's decimals (issue 25: docs/cli.md, Numbers a person reads).
+  EXPECT_NE(r.out.find("R240-09 20.00-30.00 s (501 samples)"), std::string::npos) << r.out;
   for (const char* s : {"Forward (+65.21 ft)", "Center (+0.00 ft)", "Aft (-52.89 ft)"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   }

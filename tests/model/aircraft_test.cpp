@@ -252,8 +252,8 @@ TEST(Lookup, AStationNamedLikeANumberIsRefusedByEveryLookup) {
   Aircraft a = gustload::boeing_757_200();
   a.stations.push_back({"12", 50.0});
   const std::string expected =
-      "aircraft 'B757-200' (built-in (Buck & Newman 2006, Tables 1 and 3)): station '12' (d = 50 "
-      "ft): a station name must not be a number";
+      "the built-in B757-200 (Buck & Newman 2006, Tables 1 and 3): station '12' (d = 50 ft): a "
+      "station name must not be a number";
   for (const std::function<void()>& lookup : std::initializer_list<std::function<void()>>{
            [&] { (void)a.station_ft("12"); }, [&] { (void)a.station_ft("fwd"); },
            [&] { (void)a.station_name(50.0); }}) {

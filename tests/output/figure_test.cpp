@@ -55,7 +55,9 @@ ReportStudy flight_study() {
   const std::string flight = temp_path("flight.csv");
   {
     std::ofstream f(flight);
-    f << "t [s],nz_cg [g]\n";
+    // An increment that averages 1 g (0.5 .. 1.5 g) must say so: read_flight_data refuses an
+    // undeclared record reading +-1 g on average as a likely total load factor (issue 25).
+    f << "# acceleration: incremental\nt [s],nz_cg [g]\n";
     for (int k = 50; k <= 150; ++k) f << k * 0.02 << "," << 0.01 * k << "\n";
   }
   gustload::StudyRequest q;

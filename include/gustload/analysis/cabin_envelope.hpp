@@ -31,6 +31,8 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "gustload/engine/study.hpp"
@@ -38,20 +40,33 @@
 
 namespace gustload {
 
-/// The stations asked for: [from_ft, to_ft] every step_ft (to_ft always included).
+/// The stations asked for: D1, D2, the steps k s counted from the c.g. (k integer) between them,
+/// the c.g. and every named station between them.
 struct CabinGrid {
+  CabinGrid() = default;
+  CabinGrid(double from, double to, double step, std::vector<Station> named_stations = {})
+      : from_ft(from), to_ft(to), step_ft(step), named(std::move(named_stations)) {}
+
   double from_ft = 0;  ///< D1, checked against Quantity::station
   double to_ft = 0;    ///< D2 > D1
   double step_ft = 1;  ///< s, checked against Quantity::station_step
-  /// D1, D1 + s, ..., and D2. InputError for D2 <= D1 or more than kMaxCabinStations points.
+  /// Named stations merged into the grid where they lie in [D1, D2] (aircraft_cabin_grid: the
+  /// aircraft's), so that every row at one carries its name.
+  std::vector<Station> named;
+  /// D1, every k s in (D1, D2), the c.g. (d = 0) and the named stations in [D1, D2], and D2:
+  /// sorted, each once (the steps on a 1e-9 ft lattice: 7.11, not 7.109999999999999). InputError
+  /// for D2 <= D1 or more than kMaxCabinStations points.
   std::vector<double> stations() const;
+  /// The name of the named station at d (the c.g.'s, "cg", at 0 when none is named there), or "".
+  std::string name_at(double d_ft) const;
 };
 inline constexpr std::size_t kMaxCabinStations = 1000000;
 
 /// The cabin of an aircraft: from its most aft to its most forward named station (the c.g. counts,
-/// d = 0), unless from_ft / to_ft are given. std::nullopt when that span is empty (an aircraft
-/// with no station but the c.g. and no bounds given); InputError when the given bounds, the step
-/// or the station count are out of range (CabinGrid::stations()).
+/// d = 0), unless from_ft / to_ft are given; its named stations merged in (CabinGrid::named).
+/// std::nullopt when that span is empty (an aircraft with no station but the c.g. and no bounds
+/// given); InputError when the given bounds, the step or the station count are out of range
+/// (CabinGrid::stations()).
 std::optional<CabinGrid> aircraft_cabin_grid(const Aircraft& aircraft,
                                              std::optional<double> from_ft = std::nullopt,
                                              std::optional<double> to_ft = std::nullopt,

@@ -165,6 +165,8 @@ struct TurbulenceLoadsResult {
   double scale_ft = 0;
   std::optional<double> max_frequency_hz;  ///< the cut-off used (min with Nyquist for --dt)
   std::optional<double> dt_s;
+  /// CS-25.341(b)(3)'s U_sigma_ref at the condition's altitude and speed (given with or without
+  /// F_g: it does not depend on it; optional only for compatibility, always set).
   std::optional<double> u_sigma_ref_tas_ftps;
   std::vector<TurbulenceLoadsRow> rows;
   std::vector<std::string> notes;

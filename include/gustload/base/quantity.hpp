@@ -16,8 +16,11 @@
 
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "gustload/base/errors.hpp"
 
 namespace gustload {
 
@@ -90,6 +93,18 @@ struct QuantityInfo {
 /// Every quantity, in the order of the enum.
 std::span<const QuantityInfo> quantities();
 const QuantityInfo& quantity_info(Quantity q);
+
+/// An InputError whose remedy is to give or change one quantity (F_g is unknown, a cut-off
+/// frequency is needed, a record's gap exceeds the gap limit). The message names the quantity; a
+/// front end adds how to set it (the CLI its option: cli::option_for in apps/cli.hpp).
+class QuantityError : public InputError {
+ public:
+  QuantityError(Quantity q, const std::string& message) : InputError(message), quantity_(q) {}
+  Quantity quantity() const { return quantity_; }
+
+ private:
+  Quantity quantity_;
+};
 
 /// True when value is finite, within [min, max] and whole where the quantity is an integer.
 bool in_range(Quantity q, double value);

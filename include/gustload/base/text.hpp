@@ -49,6 +49,25 @@ void require_no_control_characters(std::string_view text, std::string_view what)
 /// doubled when it holds a comma, a double quote, CR or LF.
 std::string csv_field(std::string_view text);
 
+/// The one rule for times on a grid t_k = t0 + k h (docs/cli.md, Numbers a person reads):
+///   * human text prints them with fixed decimals (cli::time_text in apps/text_table.hpp), as
+///     many as h needs and t0 too when it is a short decimal (time_decimals: 0.02 s: 2; 1e-4 s:
+///     4; at most 9): "31.20". A start that is not one (0.025974739206308477 s, a time offset's)
+///     adds none: the time is then rounded to h's decimals;
+///   * files and JSON print grid_time(t_k, grid_time_decimals(h, t0)) in shortest round-trip
+///     form: t0 + k h rounded to the decimals of h and t0, as the nearest double, "0.7" and
+///     "206.14", where the double sum t0 + k h prints "0.7000000000000001" and
+///     "206.14000000000001" (the two differ by the rounding of that sum: the decimal is the grid's
+///     exact time). When h or t0 is not a short decimal (1/3 s), the computed double as it is.
+inline constexpr int kMaxTimeDecimals = 9;
+/// The decimals x needs as a short decimal (65.21: 2), at most kMaxTimeDecimals.
+int decimal_places(double x);
+int time_decimals(double dt_s, double t0_s = 0);
+/// The decimals of h and t0 when both are short decimals; kMaxTimeDecimals otherwise.
+int grid_time_decimals(double dt_s, double t0_s);
+/// t rounded to `decimals` as the nearest double; t itself for decimals >= kMaxTimeDecimals.
+double grid_time(double t_s, int decimals);
+
 /// text with every control character written as an escape (`\n`, `\r`, `\t`, else `\xHH`):
 /// for a line that must stay one line, such as a '#' comment line naming a file.
 std::string one_line(std::string_view text);

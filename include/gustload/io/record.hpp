@@ -91,11 +91,14 @@ class RecordReader {
   /// Where a directive is written, for messages: "PATH, line N" (or "PATH" for a format without
   /// lines).
   std::string directive_location(const RecordDirective& directive) const;
-  /// Warnings for the directives whose keys are not among `known` (a typo such as
-  /// "wg positiv: up" would silently lose the sign): one for each that is near a known key (named
-  /// with it) and for the first 10 others; further ones are counted in one more warning.
+  /// Warnings for the directives whose keys are not among `known`: one for each that is near a
+  /// known key (named with it) and for the first 10 others; further ones are counted in one more
+  /// warning. A directive nearest one of `meaning` (the known keys that change what the numbers
+  /// mean: a sign, a reference, a unit) is an InputError instead, naming the file, line, the
+  /// directive and that key: a typo such as "wg positiv: up" would silently keep the default sign.
   std::vector<std::string> unknown_directive_warnings(
-      std::span<const std::string_view> known) const;
+      std::span<const std::string_view> known,
+      std::span<const std::string_view> meaning = {}) const;
 };
 
 /// Opens a record file by its format: NetCDF (classic or netCDF-4, recognised by its first bytes,

@@ -63,7 +63,7 @@ struct CertificationData {
 
 struct Aircraft {
   std::string name;
-  std::string source;  ///< "built-in" or the TOML path
+  std::string source;  ///< "built-in (...)" or the TOML path
   double wing_area_ft2 = 0;
   double mean_aerodynamic_chord_ft = 0;
   std::optional<double> pitch_inertia_slugft2;  ///< either this ...
@@ -71,6 +71,12 @@ struct Aircraft {
   std::vector<Station> stations;
   std::vector<FlightCondition> conditions;
   std::optional<CertificationData> certification;  ///< for F_g (gust_loads.hpp)
+
+  /// Whether this is the built-in B757-200 (boeing_757_200()), not an aircraft read from a file.
+  bool built_in() const;
+  /// The aircraft as messages name it: "the built-in B757-200 (Buck & Newman 2006, Tables 1 and
+  /// 3)" or "aircraft 'NAME' (file 'PATH')".
+  std::string description() const;
 
   /// The condition with this name (an empty name: the first condition, the default everywhere);
   /// InputError listing the known names otherwise.

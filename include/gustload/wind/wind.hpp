@@ -96,7 +96,8 @@ struct WindSeries {
   std::vector<std::string> warnings;
   bool labelled_synthetic = false;  ///< a file whose comments say SYNTHETIC (not measured)
   double time_s(std::size_t k) const { return t0_s + static_cast<double>(k) * dt_s; }
-  /// The airspeed a file was made at, read from its "# true airspeed: V ft/s" directive.
+  /// The airspeed a file was made at, read from its "# true airspeed: V ft/s" directive (written
+  /// by `gustload wind`) or "# mean true airspeed: V ft/s" (written by derive-wind).
   std::optional<double> recorded_airspeed_ftps() const;
 };
 
