@@ -194,19 +194,23 @@ class WindFiles(unittest.TestCase):
         self.assertIn("line 3", message)
         self.assertIn("wg [ft/s]", message)
 
-    def test_a_mistyped_directive_is_warned_about_and_listed(self):
-        # "# wg positiv: up" would silently lose the sign: the reader's finding is issued as a
-        # GustloadWarning (with the closest known directive) and kept in WindSeries.warnings.
+    def test_a_mistyped_sign_directive_is_an_input_error(self):
+        # "# wg positiv: up" would silently lose the sign: an error naming the key meant (issue
+        # 25; it was a warning, and the sign stayed down).
         path = self.tmp.write("typo.csv", "# wg positiv: up\nt [s], wg [ft/s]\n0, 1\n0.02, 2\n")
+        with self.assertRaisesRegex(gustload.InputError, r"did you mean 'wg positive'\?"):
+            gustload.read_wind_file(path, dt_s=0.02)
+        self.assertTrue(issubclass(gustload.GustloadWarning, UserWarning))
+
+    def test_another_unknown_directive_is_warned_about_and_listed(self):
+        path = self.tmp.write("other.csv", "# recorder: FDR-7\nt [s], wg [ft/s]\n0, 1\n0.02, 2\n")
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             w = gustload.read_wind_file(path, dt_s=0.02)
         messages = [str(c.message) for c in caught if issubclass(c.category, gustload.GustloadWarning)]
         self.assertEqual(len(messages), 1, messages)
-        self.assertIn("wg positive", messages[0])
+        self.assertIn("recorder: FDR-7", messages[0])
         self.assertEqual(w.warnings, messages)
-        self.assertTrue(issubclass(gustload.GustloadWarning, UserWarning))
-        np.testing.assert_array_equal(w.wg_ftps, [1.0, 2.0])  # the sign was NOT flipped
 
     def test_an_array_wind_checks_its_interval(self):
         w = gustload.WindSeries([0.0, 1.0, 2.0], dt_s=0.5, t0_s=10.0)

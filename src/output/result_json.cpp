@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "gustload/base/errors.hpp"
-#include "gustload/base/text.hpp"
 #include "gustload/base/units.hpp"
 #include "gustload/numerics/load_statistics.hpp"
 #include "gustload/output/report.hpp"
@@ -19,14 +18,6 @@ namespace {
 using nlohmann::json;
 
 std::string text(const json& j, int indent) { return j.dump(indent); }
-
-// The times of a grid t_k = t0 + k h as grid_time writes them (base/text.hpp): 0.7, not
-// 0.7000000000000001.
-std::vector<double> grid_times(std::vector<double> t_s, double dt_s) {
-  const int decimals = grid_time_decimals(dt_s, t_s.empty() ? 0.0 : t_s.front());
-  for (double& t : t_s) t = grid_time(t, decimals);
-  return t_s;
-}
 
 // nlohmann writes a non-finite double as null already; optional values the same way (times
 // factor, e.g. a unit conversion).
@@ -326,7 +317,7 @@ std::string to_json(const StudyResult& study, const HazardResult& h, int indent)
   out["window_s"] = h.window_s;
   out["window_samples"] = h.window_samples;
   out["rows"] = hazard_rows(h.rows);
-  out["t_s"] = grid_times(h.t_s, study.dt_s);
+  out["t_s"] = h.t_s;
   out["rolling_rms_g"] = json::array();
   for (const HazardRow& r : h.rows) out["rolling_rms_g"].push_back(r.rolling_rms_g);
   return text(out, indent);
@@ -535,10 +526,8 @@ void write_study_json(StudyStream& stream, const TextSink& sink) {
     sink(rest.dump().substr(1));  // the object's other members and its closing brace
   }
   sink("],");
-  const int decimals = grid_time_decimals(stream.setup().dt_s, stream.time_s(0));
   write_array(
-      "t_s", stream.samples(), [&](std::size_t k) { return grid_time(stream.time_s(k), decimals); },
-      sink);
+      "t_s", stream.samples(), [&](std::size_t k) { return stream.time_s(k); }, sink);
   sink(",");
   const std::span<const double> wg = stream.wind_ftps();
   write_array(
@@ -585,10 +574,7 @@ std::string batch_json_records(const BatchFilesResult& r, const BatchChunk& chun
   std::string out;
   for (std::size_t i = 0; i < chunk.records.size(); ++i) {
     const BatchRecordInfo& rec = chunk.records[i];
-    const int decimals = grid_time_decimals(r.dt_s, rec.t0_s);
-    const auto time_s = [&](std::size_t k) {
-      return grid_time(rec.t0_s + static_cast<double>(k) * r.dt_s, decimals);
-    };
+    const auto time_s = [&](std::size_t k) { return rec.t0_s + static_cast<double>(k) * r.dt_s; };
     nlohmann::ordered_json o;
     o["record"] = chunk.first + i + 1;
     o["source"] = rec.source;

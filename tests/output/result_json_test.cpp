@@ -12,7 +12,6 @@
 #include <string>
 
 #include "gustload/analysis/batch_files.hpp"
-#include "gustload/base/text.hpp"
 #include "gustload/base/units.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/io/flight_data.hpp"
@@ -114,11 +113,7 @@ TEST(ResultJson, StreamedStudyIsTheDocumentBuiltWholeOverSeveralBlocks) {
   whole["aircraft"] = r.point.aircraft_name;
   whole["condition"] = r.point.condition_name;
   whole["dt_s"] = r.dt_s;
-  // The times as the writers print a grid's (issue 25): the decimals t0 + k h, 0.7 not
-  // 0.7000000000000001.
-  std::vector<double> t_s = r.t_s;
-  for (double& t : t_s) t = grid_time(t, grid_time_decimals(r.dt_s, r.t_s.front()));
-  whole["t_s"] = t_s;
+  whole["t_s"] = r.t_s;
   whole["wg_ftps"] = r.wg_ftps;
   whole["series"] = json::array();
   for (const StudySeries& s : r.series) {

@@ -54,11 +54,12 @@ std::string csv_field(std::string_view text);
 ///     many as h needs and t0 too when it is a short decimal (time_decimals: 0.02 s: 2; 1e-4 s:
 ///     4; at most 9): "31.20". A start that is not one (0.025974739206308477 s, a time offset's)
 ///     adds none: the time is then rounded to h's decimals;
-///   * files and JSON print grid_time(t_k, grid_time_decimals(h, t0)) in shortest round-trip
+///   * CSV files print grid_time(t_k, grid_time_decimals(h, t0)) in shortest round-trip
 ///     form: t0 + k h rounded to the decimals of h and t0, as the nearest double, "0.7" and
 ///     "206.14", where the double sum t0 + k h prints "0.7000000000000001" and
 ///     "206.14000000000001" (the two differ by the rounding of that sum: the decimal is the grid's
 ///     exact time). When h or t0 is not a short decimal (1/3 s), the computed double as it is.
+///     JSON keeps the computed doubles, as Python returns them.
 inline constexpr int kMaxTimeDecimals = 9;
 /// The decimals x needs as a short decimal (65.21: 2), at most kMaxTimeDecimals.
 int decimal_places(double x);
