@@ -179,7 +179,7 @@ Command register_hazard_map_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--variable", o->variable, "the sigma_w variable (NetCDF) or column (CSV)")
       ->capture_default_str();
   add_condition_option(*cmd, o->condition);
-  add_model_options(*cmd, o->models);
+  add_model_options(*cmd, o->models, {.gravity = false});  // refused: theta0 = 0 (turbulence-loads)
   add_station_option(*cmd, o->stations, "station: a name or d ft from the c.g. (repeatable)");
   cmd->add_flag("--cabin", o->cabin,
                 "along the cabin (--from, --to, --step-ft) instead of --station: each model's "

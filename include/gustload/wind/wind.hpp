@@ -104,7 +104,8 @@ struct WindSeries {
   /// anti-aliased for a band-limited turbulence spec), a file's '# sampling:' directive.
   std::optional<Sampling> sampling;
   double time_s(std::size_t k) const { return t0_s + static_cast<double>(k) * dt_s; }
-  /// The airspeed a file was made at, read from its "# true airspeed: V ft/s" directive.
+  /// The airspeed a file was made at, read from its "# true airspeed: V ft/s" directive (written
+  /// by `gustload wind`) or "# mean true airspeed: V ft/s" (written by derive-wind).
   std::optional<double> recorded_airspeed_ftps() const;
 };
 
