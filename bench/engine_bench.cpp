@@ -1074,6 +1074,31 @@ void time_streaming_blocks(benchmark::State& state, StreamingEngine& e, std::siz
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * B));
 }
 
+// One forecast per iteration (the job of forecast_request: 3 stations, arg 1 = 1 ft/s of radar
+// noise, arg 2 = 1 for the cabin's worst zone), after 10 scans that fill the window's past.
+void BM_ForecastScan(benchmark::State& state) {
+  const bool cabin = state.range(1) != 0;
+  const double noise_ftps = static_cast<double>(state.range(0));
+  const std::size_t scans = 200;
+  const std::vector<double> wind = make_winds(1, kForecastBins + (scans + 1) * kScanStepSamples);
+  const double V = flight_point().true_airspeed_ftps;
+  std::vector<double> range(kForecastBins);
+  for (std::size_t j = 0; j < kForecastBins; ++j) range[j] = V * kDt * static_cast<double>(j);
+  Predictor p(boeing_757_200(), forecast_request(cabin, noise_ftps));
+  std::size_t n = 0;
+  const auto scan = [&] {
+    if (n == scans) n = 0, p = Predictor(boeing_757_200(), forecast_request(cabin, noise_ftps));
+    const std::size_t k = n++ * kScanStepSamples;
+    const Forecast f =
+        p.update(kDt * static_cast<double>(k), range, std::span(wind).subspan(k, kForecastBins));
+    benchmark::DoNotOptimize(f.rows.data());
+  };
+  for (int i = 0; i < 10; ++i) scan();
+  for (auto _ : state) scan();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kForecastBins));
+}
+BENCHMARK(BM_ForecastScan)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMicrosecond);
+
 // Per-sample latency of the real-time path: push one sample, read all 12 loads.
 void BM_StreamingPush(benchmark::State& state) {
   StreamingEngine e(Fixture::get().models, kThreeStations);

@@ -10,6 +10,7 @@
 #include "gustload/base/errors.hpp"
 #include "gustload/base/quantity.hpp"
 #include "gustload/engine/study.hpp"
+#include "gustload/numerics/compensated_sum.hpp"
 
 namespace gustload {
 namespace {
@@ -23,6 +24,83 @@ struct Tap {
   std::size_t j = 0;  // index among the finite bins
   double f = 0;
 };
+
+// What a row needs from its load series, for every column c of a [row][column] matrix X of
+// `rows` rows (a column is one row of the forecast): over the forecast rows k >= first, the first
+// largest |X|, the extremes, the largest trailing mean square (NaN while the window is not full)
+// and, per threshold class, the first row whose trailing rms reaches it (or none).
+struct ColumnStats {
+  std::vector<std::size_t> peak;
+  std::vector<double> peak_abs, max, min, ms_max;
+  std::vector<std::size_t> first_reach;  // [class][column]; kNone: not reached
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+};
+
+// One pass over X for every column at once (the inner loops run along a row, contiguous, without
+// a call: one row of a forecast is a handful of columns). The trailing window is TrailingWindow's
+// (hazard.cpp) operation for operation, a column per lane: Neumaier sums of the squares, the
+// oldest square subtracted, and the sum restarted from the fresh one every n samples, so the
+// numbers are its numbers to the bit.
+ColumnStats column_stats(const double* X, std::size_t rows, std::size_t L, std::size_t first,
+                         std::size_t n, std::span<const double> thresholds_g) {
+  ColumnStats st;
+  st.peak.assign(L, first);
+  st.peak_abs.resize(L);
+  st.max.resize(L);
+  st.min.resize(L);
+  st.ms_max.assign(L, kNaN);
+  st.first_reach.assign(thresholds_g.size() * L, ColumnStats::kNone);
+  for (std::size_t c = 0; c < L; ++c) {
+    st.peak_abs[c] = std::abs(X[first * L + c]);
+    st.max[c] = st.min[c] = X[first * L + c];
+  }
+  std::vector<double> run_s(L, 0.0), run_c(L, 0.0), fresh_s(L, 0.0), fresh_c(L, 0.0);
+  std::size_t fresh_count = 0;
+  std::size_t unreached = thresholds_g.size() * L;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double* x = X + k * L;
+    if (k >= n) {
+      const double* old = X + (k - n) * L;
+      for (std::size_t c = 0; c < L; ++c) compensated_add(run_s[c], run_c[c], -old[c] * old[c]);
+    }
+    for (std::size_t c = 0; c < L; ++c) {
+      const double x2 = x[c] * x[c];
+      compensated_add(run_s[c], run_c[c], x2);
+      compensated_add(fresh_s[c], fresh_c[c], x2);
+    }
+    if (++fresh_count == n) {  // the fresh sums hold exactly the last n squares
+      std::swap(run_s, fresh_s);
+      std::swap(run_c, fresh_c);
+      std::fill(fresh_s.begin(), fresh_s.end(), 0.0);
+      std::fill(fresh_c.begin(), fresh_c.end(), 0.0);
+      fresh_count = 0;
+    }
+    if (k < first) continue;
+    for (std::size_t c = 0; c < L; ++c) {
+      const double a = std::abs(x[c]);
+      if (a > st.peak_abs[c]) st.peak_abs[c] = a, st.peak[c] = k;
+      if (x[c] > st.max[c]) st.max[c] = x[c];
+      if (x[c] < st.min[c]) st.min[c] = x[c];
+    }
+    if (k + 1 < n) continue;  // the window is not full
+    const auto n_samples = static_cast<double>(n);
+    for (std::size_t c = 0; c < L; ++c) {
+      // The largest mean square (the rms is its root, monotone: one square root a row).
+      const double ms = std::max(0.0, run_s[c] + run_c[c]) / n_samples;
+      if (!(ms <= st.ms_max[c])) st.ms_max[c] = ms;
+    }
+    if (unreached == 0) continue;
+    for (std::size_t t = 0; t < thresholds_g.size(); ++t) {
+      for (std::size_t c = 0; c < L; ++c) {
+        std::size_t& reach = st.first_reach[t * L + c];
+        if (reach != ColumnStats::kNone) continue;
+        const double ms = std::max(0.0, run_s[c] + run_c[c]) / n_samples;
+        if (std::sqrt(ms) >= thresholds_g[t]) reach = k, --unreached;
+      }
+    }
+  }
+  return st;
+}
 
 }  // namespace
 
@@ -60,7 +138,6 @@ Predictor::Predictor(const Aircraft& aircraft, const ForecastRequest& q)
   loads_ = specs_.size() * engine_stations_.size();
   past_rows_ = window_;  // window - 1 past loads at most, and one spare
   past_.assign(past_rows_ * loads_, 0.0);
-  rms_window_.emplace(window_, false);
 }
 
 const double* Predictor::past_row(std::int64_t sample) const {
@@ -246,10 +323,20 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
               series_.begin() +
                   static_cast<std::ptrdiff_t>(static_cast<std::size_t>(s - begin) * loads_));
   };
-  for (double x : u) {
-    const bool ok = work_->push(x);
-    GUSTLOAD_ASSERT(ok, "a checked wind sample was refused");
-    store();
+  {
+    // One block through the engine's kernel (the same numbers as single pushes, to the bit): the
+    // loads after input i refer to sample s0 + i (model 0's, as store() takes them).
+    const std::int64_t s0 = work_->sample_index(0) + 1;
+    block_.resize(K * loads_);
+    const std::size_t taken = work_->push(u, block_);
+    GUSTLOAD_ASSERT(taken == K, "a checked wind sample was refused");
+    const std::size_t skip = static_cast<std::size_t>(std::clamp<std::int64_t>(
+        begin - s0, 0, static_cast<std::int64_t>(K)));  // rows before the series' first
+    std::copy(
+        block_.begin() + static_cast<std::ptrdiff_t>(skip * loads_), block_.end(),
+        series_.begin() +
+            static_cast<std::ptrdiff_t>(
+                static_cast<std::size_t>(s0 + static_cast<std::int64_t>(skip) - begin) * loads_));
   }
   if (latency > 0) {
     work_->finish();
@@ -260,51 +347,36 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
   // ---- rows ----
   const std::size_t S = engine_stations_.size();
   const std::size_t first = static_cast<std::size_t>(k_n - begin);  // series row of sample k_n
-  std::vector<double> dn(rows), g, w;
-  std::vector<double> cg, per_ft, t;
+  std::vector<double> thresholds_g;
+  if (thresholds_) {
+    for (const auto& cls : thresholds_->classes) thresholds_g.push_back(cls.second);
+  }
+  std::vector<double> g, w;
   const auto time_of = [&](std::size_t row) {
     return t0 + static_cast<double>(begin + static_cast<std::int64_t>(row)) * dt_s_;
   };
-  // A row from one load series dn (and its impulse response g, for the noise).
-  const auto make_row = [&](const ModelSpec& spec, double d, std::string name) {
+  // Row i's loads: column i of the L-column matrix X (rows x L); g its impulse response (noise).
+  const auto make_row = [&](const ModelSpec& spec, double d, std::string name, const double* X,
+                            std::size_t L, std::size_t i, const ColumnStats& st) {
     ForecastRow row;
     row.spec = spec;
     row.station_ft = d;
     row.station_name = std::move(name);
-    TrailingWindow& window = *rms_window_;
-    window.reset();
-    std::vector<double> first_reach;  // per class: the first forecast time its threshold is met
-    if (thresholds_) first_reach.assign(thresholds_->classes.size(), kNaN);
-    std::size_t peak = first;
-    double ms_max = kNaN;
-    for (std::size_t k = 0; k < rows; ++k) {
-      window.push(dn[k]);
-      if (k < first) continue;
-      if (std::abs(dn[k]) > std::abs(dn[peak])) peak = k;
-      if (!window.full()) continue;
-      // The largest mean square (the rms is its root, monotone: one square root a row).
-      const double ms = window.mean_square();
-      if (!(ms <= ms_max)) ms_max = ms;
-      for (std::size_t c = 0; c < first_reach.size(); ++c) {
-        if (std::isnan(first_reach[c]) && std::sqrt(ms) >= thresholds_->classes[c].second) {
-          first_reach[c] = time_of(k);
-        }
-      }
-    }
-    row.rms_max_g = std::sqrt(ms_max);
-    const auto fc = std::span<const double>(dn).subspan(first);
-    row.dn_max_g = *std::max_element(fc.begin(), fc.end());
-    row.dn_min_g = *std::min_element(fc.begin(), fc.end());
-    row.peak_abs_g = std::abs(dn[peak]);
+    const std::size_t peak = st.peak[i];
+    row.rms_max_g = std::sqrt(st.ms_max[i]);
+    row.dn_max_g = st.max[i];
+    row.dn_min_g = st.min[i];
+    row.peak_abs_g = st.peak_abs[i];
     row.t_peak_s = time_of(peak);
     row.lead_time_s = row.t_peak_s - t_s;
     if (thresholds_ && !std::isnan(row.rms_max_g)) {
       row.severity = thresholds_->classify(row.rms_max_g);
-      for (std::size_t c = first_reach.size(); c-- > 0;) {
-        if (std::isnan(first_reach[c])) continue;
+      for (std::size_t c = thresholds_g.size(); c-- > 0;) {
+        const std::size_t reach = st.first_reach[c * L + i];
+        if (reach == ColumnStats::kNone) continue;
+        const double t_reach = time_of(reach);
         out.alerts.push_back({spec, d, row.station_name, thresholds_->classes[c].first,
-                              thresholds_->classes[c].second, first_reach[c],
-                              first_reach[c] - t_s});
+                              thresholds_->classes[c].second, t_reach, t_reach - t_s});
         break;  // the highest level reached
       }
     }
@@ -312,60 +384,77 @@ Forecast Predictor::update(double t_s, std::span<const double> range_ft,
       // w_j = sum_i g[p - i] W_ij over the inputs i = 0 .. p + 1 (past K - 1: the held last one).
       const std::size_t p = peak - first;
       w.assign(b.size(), 0.0);
-      for (std::size_t i = 0; i <= p + 1; ++i) {
-        const double gi = g[p + 1 - i];  // g[m] at index m + 1
-        const Tap& tap = taps[std::min(i, K - 1)];
-        w[tap.j] += (1 - tap.f) * gi;
-        if (tap.f != 0) w[tap.j + 1] += tap.f * gi;
+      for (std::size_t q = 0; q <= p + 1; ++q) {
+        const double gq = g[p + 1 - q];  // g[m] at index m + 1
+        const Tap& tap = taps[std::min(q, K - 1)];
+        w[tap.j] += (1 - tap.f) * gq;
+        if (tap.f != 0) w[tap.j + 1] += tap.f * gq;
       }
       double sum = 0;
       for (double x : w) sum += x * x;
       row.sigma_noise_g = noise_ftps_ * std::sqrt(sum);
     }
-    if (keep_series_) row.dn_g.assign(fc.begin(), fc.end());
+    if (keep_series_) {
+      row.dn_g.resize(K);
+      for (std::size_t k = 0; k < K; ++k) row.dn_g[k] = X[(first + k) * L + i];
+    }
     return row;
   };
   const auto load_of = [&](std::size_t k, std::size_t c) { return series_[k * loads_ + c]; };
   const auto impulse = [&](std::size_t c, std::size_t m) { return impulse_[c * impulse_len_ + m]; };
-  for (std::size_t m = 0; m < specs_.size(); ++m) {
-    if (!cabin_) {
+  if (!cabin_) {
+    const ColumnStats st = column_stats(series_.data(), rows, loads_, first, window_, thresholds_g);
+    for (std::size_t m = 0; m < specs_.size(); ++m) {
       for (std::size_t s = 0; s < S; ++s) {
         const std::size_t c = m * S + s;
-        for (std::size_t k = 0; k < rows; ++k) dn[k] = load_of(k, c);
         if (noise_ftps_ > 0) {
           g.resize(K + 1);
           for (std::size_t i = 0; i < K + 1; ++i) g[i] = impulse(c, i);
         }
-        out.rows.push_back(make_row(specs_[m], stations_ft_[s], station_names_[s]));
+        out.rows.push_back(
+            make_row(specs_[m], stations_ft_[s], station_names_[s], series_.data(), loads_, c, st));
       }
-      continue;
     }
-    // Along the cabin: the basis from the loads at the grid's ends D1, D2 (affine in d).
+  } else {
+    // Along the cabin: the basis from the loads at the grid's ends D1, D2 (affine in d); per
+    // model the worst zone d of its exact envelope, and its loads dn(d) as column m of X.
+    const std::size_t M = specs_.size();
     const double d1 = engine_stations_[0], d2 = engine_stations_[1];
-    const std::size_t c1 = m * S, c2 = m * S + 1;
-    cg.resize(K);
-    per_ft.resize(K);
-    t.resize(K);
-    for (std::size_t i = 0; i < K; ++i) {
-      const double l1 = load_of(first + i, c1), l2 = load_of(first + i, c2);
-      per_ft[i] = (l2 - l1) / (d2 - d1);
-      cg[i] = l1 - d1 * per_ft[i];
-      t[i] = time_of(first + i);
+    std::vector<double> cg(K), per_ft(K), t(K), zone_ft(M), alpha(M);
+    for (std::size_t m = 0; m < M; ++m) {
+      const std::size_t c1 = m * S, c2 = m * S + 1;
+      for (std::size_t i = 0; i < K; ++i) {
+        const double l1 = load_of(first + i, c1), l2 = load_of(first + i, c2);
+        per_ft[i] = (l2 - l1) / (d2 - d1);
+        cg[i] = l1 - d1 * per_ft[i];
+        t[i] = time_of(first + i);
+      }
+      const CabinEnvelope env = cabin_envelope(specs_[m], cg, per_ft, t, *cabin_);
+      const EnvelopeStation& hi = env.worst_max();
+      const EnvelopeStation& lo = env.worst_min();
+      zone_ft[m] = hi.dn_max_g >= -lo.dn_min_g ? hi.station_ft : lo.station_ft;
+      alpha[m] = (zone_ft[m] - d1) / (d2 - d1);  // dn(d) = (1 - a) dn(D1) + a dn(D2)
     }
-    const CabinEnvelope env = cabin_envelope(specs_[m], cg, per_ft, t, *cabin_);
-    const EnvelopeStation& hi = env.worst_max();
-    const EnvelopeStation& lo = env.worst_min();
-    const double d = hi.dn_max_g >= -lo.dn_min_g ? hi.station_ft : lo.station_ft;
-    const double a = (d - d1) / (d2 - d1);  // dn(d) = (1 - a) dn(D1) + a dn(D2)
-    const auto at = [a](double x1, double x2) {
+    const auto at = [](double a, double x1, double x2) {
       return a == 0 ? x1 : a == 1 ? x2 : x1 + a * (x2 - x1);
     };
-    for (std::size_t k = 0; k < rows; ++k) dn[k] = at(load_of(k, c1), load_of(k, c2));
-    if (noise_ftps_ > 0) {
-      g.resize(K + 1);
-      for (std::size_t i = 0; i < K + 1; ++i) g[i] = at(impulse(c1, i), impulse(c2, i));
+    std::vector<double> X(rows * M);
+    for (std::size_t k = 0; k < rows; ++k) {
+      for (std::size_t m = 0; m < M; ++m) {
+        X[k * M + m] = at(alpha[m], load_of(k, m * S), load_of(k, m * S + 1));
+      }
     }
-    out.rows.push_back(make_row(specs_[m], d, aircraft_.station_name(d)));
+    const ColumnStats st = column_stats(X.data(), rows, M, first, window_, thresholds_g);
+    for (std::size_t m = 0; m < M; ++m) {
+      if (noise_ftps_ > 0) {
+        g.resize(K + 1);
+        for (std::size_t i = 0; i < K + 1; ++i) {
+          g[i] = at(alpha[m], impulse(m * S, i), impulse(m * S + 1, i));
+        }
+      }
+      out.rows.push_back(
+          make_row(specs_[m], zone_ft[m], aircraft_.station_name(zone_ft[m]), X.data(), M, m, st));
+    }
   }
 
   // ---- the new state ----

@@ -152,7 +152,7 @@ class Predictor {
   std::size_t past_rows_ = 0;
   std::int64_t past_last_ = -1;  // sample of the newest row (slot: sample mod past_rows_)
   std::vector<double> series_;   // scratch: [sample][load] of a forecast, past loads first
-  std::optional<TrailingWindow> rms_window_;  // scratch: a row's trailing rms (no extremes)
+  std::vector<double> block_;    // scratch: [input][load] of the forecast's engine block
   // The previous scan's input (u[k_prev ..]) and where it started.
   std::vector<double> prev_u_;
   std::int64_t prev_k_ = 0;
