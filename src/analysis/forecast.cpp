@@ -36,6 +36,18 @@ struct ColumnStats {
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 };
 
+// compensated_add (numerics/compensated_sum.hpp) with its branch as a select: the same
+// operations on the same values, so the same result to the bit, but no branch for the CPU to
+// mispredict (the larger magnitude of two load squares is a coin toss) and a loop over columns
+// the compiler can vectorize.
+inline void neumaier_add(double& sum, double& compensation, double x) noexcept {
+  const double t = sum + x;
+  const bool sum_larger = std::fabs(sum) >= std::fabs(x);
+  const double big = sum_larger ? sum : x, small = sum_larger ? x : sum;
+  compensation += (big - t) + small;
+  sum = t;
+}
+
 // One pass over X for every column at once (the inner loops run along a row, contiguous, without
 // a call: one row of a forecast is a handful of columns). The trailing window is TrailingWindow's
 // (hazard.cpp) operation for operation, a column per lane: Neumaier sums of the squares, the
@@ -44,60 +56,79 @@ struct ColumnStats {
 ColumnStats column_stats(const double* X, std::size_t rows, std::size_t L, std::size_t first,
                          std::size_t n, std::span<const double> thresholds_g) {
   ColumnStats st;
-  st.peak.assign(L, first);
+  st.peak.resize(L);
   st.peak_abs.resize(L);
   st.max.resize(L);
   st.min.resize(L);
-  st.ms_max.assign(L, kNaN);
+  st.ms_max.resize(L);
   st.first_reach.assign(thresholds_g.size() * L, ColumnStats::kNone);
   for (std::size_t c = 0; c < L; ++c) {
     st.peak_abs[c] = std::abs(X[first * L + c]);
     st.max[c] = st.min[c] = X[first * L + c];
   }
   std::vector<double> run_s(L, 0.0), run_c(L, 0.0), fresh_s(L, 0.0), fresh_c(L, 0.0);
+  double* __restrict rs = run_s.data();
+  double* __restrict rc = run_c.data();
+  double* __restrict fs = fresh_s.data();
+  double* __restrict fc = fresh_c.data();
+  std::vector<double> sum_max_v(L, -1.0);  // -1: no full window yet
+  double* __restrict sum_max = sum_max_v.data();
+  double* __restrict pa = st.peak_abs.data();
+  double* __restrict mx = st.max.data();
+  double* __restrict mn = st.min.data();
   std::size_t fresh_count = 0;
   std::size_t unreached = thresholds_g.size() * L;
   for (std::size_t k = 0; k < rows; ++k) {
     const double* x = X + k * L;
     if (k >= n) {
       const double* old = X + (k - n) * L;
-      for (std::size_t c = 0; c < L; ++c) compensated_add(run_s[c], run_c[c], -old[c] * old[c]);
+      for (std::size_t c = 0; c < L; ++c) neumaier_add(rs[c], rc[c], -old[c] * old[c]);
     }
     for (std::size_t c = 0; c < L; ++c) {
       const double x2 = x[c] * x[c];
-      compensated_add(run_s[c], run_c[c], x2);
-      compensated_add(fresh_s[c], fresh_c[c], x2);
+      neumaier_add(rs[c], rc[c], x2);
+      neumaier_add(fs[c], fc[c], x2);
     }
     if (++fresh_count == n) {  // the fresh sums hold exactly the last n squares
-      std::swap(run_s, fresh_s);
-      std::swap(run_c, fresh_c);
-      std::fill(fresh_s.begin(), fresh_s.end(), 0.0);
-      std::fill(fresh_c.begin(), fresh_c.end(), 0.0);
+      std::copy(fs, fs + L, rs);
+      std::copy(fc, fc + L, rc);
+      std::fill(fs, fs + L, 0.0);
+      std::fill(fc, fc + L, 0.0);
       fresh_count = 0;
     }
     if (k < first) continue;
-    for (std::size_t c = 0; c < L; ++c) {
+    for (std::size_t c = 0; c < L; ++c) {  // selects, not branches (the peak's row: below)
       const double a = std::abs(x[c]);
-      if (a > st.peak_abs[c]) st.peak_abs[c] = a, st.peak[c] = k;
-      if (x[c] > st.max[c]) st.max[c] = x[c];
-      if (x[c] < st.min[c]) st.min[c] = x[c];
+      pa[c] = a > pa[c] ? a : pa[c];
+      mx[c] = x[c] > mx[c] ? x[c] : mx[c];
+      mn[c] = x[c] < mn[c] ? x[c] : mn[c];
     }
     if (k + 1 < n) continue;  // the window is not full
-    const auto n_samples = static_cast<double>(n);
+    // The largest mean square: the largest sum of squares over n, divided once at the end (a
+    // correctly rounded division by n > 0 is monotone, so the same number), and its root once.
     for (std::size_t c = 0; c < L; ++c) {
-      // The largest mean square (the rms is its root, monotone: one square root a row).
-      const double ms = std::max(0.0, run_s[c] + run_c[c]) / n_samples;
-      if (!(ms <= st.ms_max[c])) st.ms_max[c] = ms;
+      const double sum = std::max(0.0, rs[c] + rc[c]);
+      sum_max[c] = sum > sum_max[c] ? sum : sum_max[c];
     }
     if (unreached == 0) continue;
+    const auto n_samples = static_cast<double>(n);
     for (std::size_t t = 0; t < thresholds_g.size(); ++t) {
       for (std::size_t c = 0; c < L; ++c) {
         std::size_t& reach = st.first_reach[t * L + c];
         if (reach != ColumnStats::kNone) continue;
-        const double ms = std::max(0.0, run_s[c] + run_c[c]) / n_samples;
+        const double ms = std::max(0.0, rs[c] + rc[c]) / n_samples;
         if (std::sqrt(ms) >= thresholds_g[t]) reach = k, --unreached;
       }
     }
+  }
+  for (std::size_t c = 0; c < L; ++c) {
+    st.ms_max[c] = sum_max[c] < 0 ? kNaN : sum_max[c] / static_cast<double>(n);
+  }
+  // The peak: the first forecast row whose |X| is the largest (the first that exceeds all before).
+  for (std::size_t c = 0; c < L; ++c) {
+    std::size_t k = first;
+    while (std::abs(X[k * L + c]) != pa[c]) ++k;
+    st.peak[c] = k;
   }
   return st;
 }
