@@ -21,9 +21,8 @@ namespace {
 
 // The directives a flight-data file may carry, and those of them that set what the numbers mean
 // (a typo of one is an error: unknown_directive_warnings).
-constexpr std::string_view kKnownDirectives[] = {"acceleration", "acceleration positive",
-                                                 "stations", "source", "condition",
-                                                 "sampling"};
+constexpr std::string_view kKnownDirectives[] = {
+    "acceleration", "acceleration positive", "stations", "source", "condition", "sampling"};
 constexpr std::string_view kMeaningDirectives[] = {"acceleration", "acceleration positive"};
 
 // The time column's factor to seconds.

@@ -275,8 +275,9 @@ TEST(DeriveWind, APitchRateWithoutAVaneOffsetIsNamedAfterTheFile) {
 TEST(DeriveWind, TheWindHasTheRecordersSamplingDirective) {
   // A sum of the recorder's channels is sampled as they are: the directive passes on; a value
   // that does not read is an error naming the file and line.
-  const std::string rows = "t [s],V [m/s],a [rad],th [rad],vs [m/s]\n0,200,0.05,0.05,0\n"
-                           "0.1,200,0.05,0.05,0\n";
+  const std::string rows =
+      "t [s],V [m/s],a [rad],th [rad],vs [m/s]\n0,200,0.05,0.05,0\n"
+      "0.1,200,0.05,0.05,0\n";
   DeriveWindRequest q;
   q.channels = parse_derive_wind_channels({"tas=V", "alpha=a", "theta=th", "hdot=vs"});
   q.path = write_temp("sampled_rec.csv", "# sampling: point, butterworth:4,10\n" + rows);
