@@ -18,9 +18,12 @@
 #include "gustload/engine/simulation.hpp"
 #include "gustload/model/aircraft.hpp"
 #include "gustload/wind/turbulence.hpp"
+#include "test_support.hpp"
 
 namespace gustload {
 namespace {
+
+using testing::direct_rms;
 
 constexpr double kDt = 0.02;
 const char* const kCondition = "R240-09";  // V = 705.26 ft/s
@@ -71,12 +74,6 @@ ForecastRequest request(std::vector<ModelSpec> models, double window_s = 2) {
 bool has_note(const Forecast& f, std::string_view text) {
   return std::any_of(f.notes.begin(), f.notes.end(),
                      [&](const std::string& n) { return n.find(text) != std::string::npos; });
-}
-
-double direct_rms(const std::vector<double>& x, std::size_t last, std::size_t n) {
-  long double s = 0;
-  for (std::size_t i = last + 1 - n; i <= last; ++i) s += static_cast<long double>(x[i]) * x[i];
-  return static_cast<double>(std::sqrt(s / n));
 }
 
 // Scans every 1 s (+ offset_s after the first), each reaching 10 s: every forecast equals

@@ -10,16 +10,12 @@
 #include "gustload/base/errors.hpp"
 #include "gustload/engine/simulation.hpp"
 #include "gustload/wind/turbulence.hpp"
+#include "test_support.hpp"
 
 namespace gustload {
 namespace {
 
-// sqrt(mean of squares) of x[k-n+1 .. k], summed directly in long double.
-double direct_rms(const std::vector<double>& x, std::size_t k, std::size_t n) {
-  long double s = 0;
-  for (std::size_t i = k + 1 - n; i <= k; ++i) s += static_cast<long double>(x[i]) * x[i];
-  return static_cast<double>(std::sqrt(s / n));
-}
+using testing::direct_rms;
 
 // A record that breaks naive running sums: unit noise, then a burst of 1e4 for a while, then noise
 // of 1e-4 (the burst's squares, 1e8, leave the window and the rest is 1e-8: 16 digits below).

@@ -15,9 +15,12 @@
 #include "gustload/engine/streaming.hpp"
 #include "gustload/model/state_space.hpp"
 #include "gustload/wind/turbulence.hpp"
+#include "test_support.hpp"
 
 namespace gustload {
 namespace {
+
+using testing::direct_rms;
 
 constexpr double kDt = 0.02;
 const std::vector<double> kStations = {65.21, 0.0, -52.89};  // fwd, cg, aft (Table 1)
@@ -29,12 +32,6 @@ std::vector<ModelSpec> specs() {
 std::vector<double> wind(std::size_t n) {
   const TurbulenceSpec t = TurbulenceSpec::make(TurbulenceForm::von_karman, 8, 2500);
   return generate_turbulence(t, 705.26, kDt, n, 21);  // R240-09's true airspeed
-}
-
-double direct_rms(const std::vector<double>& x, std::size_t last, std::size_t n) {
-  long double s = 0;
-  for (std::size_t i = last + 1 - n; i <= last; ++i) s += static_cast<long double>(x[i]) * x[i];
-  return static_cast<double>(std::sqrt(s / n));
 }
 
 TEST(StreamingHazard, EqualsTheOfflineMetricsSampleBySample) {

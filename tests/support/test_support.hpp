@@ -14,6 +14,14 @@
 
 namespace gustload::testing {
 
+// sqrt(mean of squares) of x[last-n+1 .. last], summed directly in long double: the reference of
+// every trailing-window rms test (hazard, streaming hazard, forecast).
+inline double direct_rms(const std::vector<double>& x, std::size_t last, std::size_t n) {
+  long double s = 0;
+  for (std::size_t i = last + 1 - n; i <= last; ++i) s += static_cast<long double>(x[i]) * x[i];
+  return static_cast<double>(std::sqrt(s / static_cast<long double>(n)));
+}
+
 inline double relative_difference(std::complex<double> a, std::complex<double> b) {
   const double scale = std::max(std::abs(a), std::abs(b));
   return scale == 0.0 ? 0.0 : std::abs(a - b) / scale;
