@@ -85,20 +85,6 @@ std::string series_legend(const PsdSeries& s) {
   return paper_model_legend(*s.spec, LegendText::unicode) + ", " + station;
 }
 
-// Indices of about kTextRowsPerDecade log-spaced frequencies (each bin at most once).
-std::vector<std::size_t> decimated(const std::vector<double>& f) {
-  std::vector<std::size_t> rows;
-  if (f.empty()) return rows;
-  const double step = std::pow(10.0, 1 / kTextRowsPerDecade);
-  for (double target = f.front(); target <= f.back() * (1 + 1e-12); target *= step) {
-    const auto it = std::lower_bound(f.begin(), f.end(), target * (1 - 1e-12));
-    const auto j = static_cast<std::size_t>(std::distance(f.begin(), it));
-    if (j < f.size() && (rows.empty() || rows.back() != j)) rows.push_back(j);
-  }
-  if (rows.back() != f.size() - 1) rows.push_back(f.size() - 1);
-  return rows;
-}
-
 std::string psd_text(const PsdResult& r, const std::string& command) {
   const FrequencyUnit u = r.options.frequency_unit;
   const std::string fu = frequency_unit_name(u);
@@ -137,7 +123,7 @@ std::string psd_text(const PsdResult& r, const std::string& command) {
       ++last;
     }
     const std::vector<double>& f = r.series[first].welch.frequency_hz;
-    const std::vector<std::size_t> rows = decimated(f);
+    const std::vector<std::size_t> rows = log_spaced_indices(f, kTextRowsPerDecade);
     const bool model = !r.series[first].sampled.empty();
     out += fmt::format(
         "\n# PSD at {} of {} frequencies (every frequency in --csv and JSON){}\n", rows.size(),

@@ -20,12 +20,14 @@ struct ReportOptions {
   CabinOptions cabin;
   std::string out = "report.html";
   std::string scan, scan_variable = "sigma_w", scan_thresholds;  // the scan section
+  bool spectra = false;                                          // the spectra section
 };
 
-// The command line shown in the report: the study's, and the scan's options.
-std::string scan_arguments(const ReportOptions& o) {
-  if (o.scan.empty()) return "";
-  std::string out = " --scan " + shell_word(o.scan);
+// The command line shown in the report: the study's, and the sections' options.
+std::string section_arguments(const ReportOptions& o) {
+  std::string out = o.spectra ? " --spectra" : "";
+  if (o.scan.empty()) return out;
+  out += " --scan " + shell_word(o.scan);
   if (o.scan_variable != ReportOptions{}.scan_variable) {
     out += " --scan-variable " + shell_word(o.scan_variable);
   }
@@ -72,6 +74,10 @@ Command register_report_command(CLI::App& app, Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--scan-thresholds", o->scan_thresholds,
                   "severity classes of the scan's cells, NAME=G,... (as hazard-map --thresholds)");
+  cmd->add_flag("--spectra", o->spectra,
+                "add the load spectra: exceedances per flight hour (with Rice's curve for von "
+                "Karman turbulence) and the Welch PSD of the loads (with the model's spectrum "
+                "for turbulence), per station, as exceedance and psd give them");
   return {
       cmd, [o, &ctx, cmd]() {
         const bool dt_given = cmd->count("--dt") > 0;
@@ -92,10 +98,16 @@ Command register_report_command(CLI::App& app, Context& ctx) {
         }
         ReportStudy rs = page_limited_study(ctx, *o, dt_given, stations_given);
         if (field) rs.scan = report_scan(rs, std::move(*field), thresholds);
+        if (o->spectra) {
+          const WindSpec wind = WindSpec::parse(o->study.wind);
+          std::optional<TurbulenceSpec> turbulence;
+          if (const auto* t = std::get_if<TurbulenceWind>(&wind.kind)) turbulence = t->turbulence;
+          rs.spectra = for_option("--spectra", [&] { return report_spectra(rs, turbulence); });
+        }
         const std::string html =
             report_html(rs, report_command_line(ctx, o->study, o->flight, dt_given, stations_given,
                                                 o->out, o->cabin) +
-                                scan_arguments(*o));
+                                section_arguments(*o));
         const std::size_t charts = report_chart_count(rs);
         write_result(ctx, o->out, html,
                      fmt::format("{} charts, {} load series of {} samples; open it in a "

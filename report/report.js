@@ -4,6 +4,7 @@
 //
 // window.gustloadReport describes what was rendered, for the headless-browser test:
 //   { ready, plots: [{id, kind, station, traces, points, width, height}], tables, errors }
+// (kind: wind, load, cabin, frequency, and with the spectra section exceedance and psd)
 (function () {
   'use strict';
 
@@ -11,6 +12,9 @@
   const chartsById = {};
   // The x range a chart shows now, [min, max] (for the browser test of zoom and linked axes).
   status.xRange = (id) => [chartsById[id].scales.x.min, chartsById[id].scales.x.max];
+  // Whether a chart's axes are logarithmic (uPlot's distr 3), for the browser test.
+  status.xDistr = (id) => chartsById[id].scales.x.distr;
+  status.yDistr = (id) => chartsById[id].scales.y.distr;
   window.gustloadReport = status;
   window.addEventListener('error', (e) => status.errors.push(String(e.message || e)));
 
@@ -25,6 +29,7 @@
   const timeCharts = [];
   const frequencyCharts = [];
   const cabinCharts = [];
+  const spectraCharts = [];
   let syncingScale = false;
 
   function el(tag, attrs, text) {
@@ -320,6 +325,92 @@
     });
   }
 
+  // The spectra section (gustload report --spectra): per station the up-crossing rates per flight
+  // hour against the level on a log count axis (Rice's curve dashed, down to a tenth of the
+  // smallest rate counted: below it the curve only squeezes the axis), and the loads' Welch PSDs
+  // log-log (the sampled model spectrum dashed). Zero rates are gaps: a log axis has no 0.
+  function buildSpectraCharts() {
+    if (!data.spectra) return;
+    document.getElementById('spectra').hidden = false;
+    const sp = data.spectra;
+    const positive = (v) => v.map((x) => (x != null && x > 0 ? x : null));
+    const container = document.getElementById('spectra-plots');
+    const levelGroup = { charts: spectraCharts, linked: () => false };
+    const psdGroup = { charts: spectraCharts, linked: () => false };
+    data.stations.forEach((station, j) => {
+      const rows = sp.exceedance.filter((r) => r.station === j);
+      const series = [{ label: 'y [g]', value: fixed(4, ' g') }];
+      const columns = [];
+      for (const r of rows) {
+        const style = modelStyle(r.model);
+        series.push({ label: data.models[r.model].legend + ', up', stroke: style.stroke,
+                      width: 1.8, value: precise(4) });
+        columns.push(positive(r.up_per_hour));
+        series.push({ label: data.models[r.model].legend + ', down', stroke: style.stroke,
+                      dash: [2, 3], width: 1.2, show: false, value: precise(4) });
+        columns.push(positive(r.down_per_hour));
+        if (r.rice_up_per_hour) {
+          const counted = r.up_per_hour.filter((x) => x > 0);
+          const lowest = counted.length ? Math.min(...counted) : 0;
+          series.push({ label: 'Rice, ' + data.models[r.model].legend, stroke: style.stroke,
+                        dash: [8, 4], width: 1.2, value: precise(4) });
+          columns.push(r.rice_up_per_hour.map((x) => (x >= 0.1 * lowest && x > 0 ? x : null)));
+        }
+      }
+      addChart(container, {
+        id: 'plot-exceedance-' + j,
+        kind: 'exceedance',
+        station: j,
+        title: 'Exceedances per flight hour at ' + station.legend,
+        group: levelGroup,
+        syncKey: 'gustload-exceedance-' + j,
+        data: [sp.levels_g, ...columns],
+        height: 320,
+        scales: { x: { time: false }, y: { distr: 3, log: 10 } },
+        axes: [{ label: 'Load level y [g]' },
+               { label: 'Crossings per hour [1/h]', size: 70, values: decadeLabels }],
+        series,
+        caption: 'Up-crossings of +y (solid) and down-crossings of −y (dotted, hidden at ' +
+            'first) over ' + (sp.duration_s / 3600).toPrecision(4) + ' h' +
+            (sp.turbulence ? '; Rice\'s curve dashed, ' + sp.turbulence + '.' : '.'),
+      });
+      const psd = sp.psd.series.filter((s) => s.station === j);
+      const psdSeries = [{ label: 'f [Hz]', value: precise(4) }];
+      const psdColumns = [];
+      for (const s of psd) {
+        const style = modelStyle(s.model);
+        psdSeries.push({ label: data.models[s.model].legend + ' (Welch)', stroke: style.stroke,
+                         width: 1.6, value: precise(4) });
+        psdColumns.push(positive(s.psd));
+        if (s.sampled) {
+          psdSeries.push({ label: data.models[s.model].legend + ', model', stroke: style.stroke,
+                           dash: [8, 4], width: 1.2, value: precise(4) });
+          psdColumns.push(positive(s.sampled));
+        }
+      }
+      addChart(container, {
+        id: 'plot-psd-' + j,
+        kind: 'psd',
+        station: j,
+        title: 'PSD of the load at ' + station.legend,
+        group: psdGroup,
+        syncKey: 'gustload-psd',
+        data: [sp.psd.frequency_hz, ...psdColumns],
+        height: 320,
+        scales: { x: { time: false, distr: 3, log: 10 }, y: { distr: 3, log: 10 } },
+        axes: [{ label: 'f [Hz]', values: decadeLabels },
+               { label: 'PSD [g²/Hz]', size: 70, values: decadeLabels }],
+        series: psdSeries,
+        caption: 'One-sided Welch estimate, ' + sp.psd.window + ' window, ' + sp.psd.segments +
+            ' segments of ' + sp.psd.segment + ' samples (ν = ' +
+            sp.psd.degrees_of_freedom.toFixed(1) + ' degrees of freedom a bin); ' +
+            sp.psd.frequency_hz.length + ' of its ' + sp.psd.frequencies + ' frequencies shown' +
+            (psd.some((s) => s.sampled) ? '; dashed: |H(e^{j2πfh})|² times the sampled ' +
+                'turbulence spectrum.' : '.'),
+      });
+    });
+  }
+
   function buildTable(container, table) {
     if (table.title) container.appendChild(el('h3', {}, table.title));
     const t = el('table', { class: 'data' });
@@ -348,6 +439,7 @@
       validation: document.getElementById('validation-tables'),
       cabin: document.getElementById('cabin-tables'),
       scan: document.getElementById('scan-tables'),
+      spectra: document.getElementById('spectra-tables'),
     };
     for (const table of data.tables) buildTable(targets[table.section] || targets.parameters, table);
     if (!data.tables.some((t) => t.section === 'validation')) {
@@ -381,6 +473,7 @@
     const nav = document.getElementById('contents');
     for (const [id, label] of [['time-series', 'Time series'], ['cabin', 'Cabin envelope'],
                                ...(data.scan ? [['scan', 'Hazard map']] : []),
+                               ...(data.spectra ? [['spectra', 'Load spectra']] : []),
                                ['validation', 'Validation'],
                                ['parameters', 'Parameters, poles and zeros'],
                                ['frequency-response', 'Frequency response']]) {
@@ -389,7 +482,8 @@
   }
 
   function resizeAll() {
-    for (const chart of [...timeCharts, ...frequencyCharts, ...cabinCharts]) {
+    for (const chart of [...timeCharts, ...frequencyCharts, ...cabinCharts,
+                          ...spectraCharts]) {
       const box = chart.root.parentNode;
       chart.setSize({ width: chartWidth(box.parentNode), height: chart.height });
     }
@@ -409,6 +503,7 @@
   zoomToWindows();
   buildCabinChart();
   buildScanSection();
+  buildSpectraCharts();
   buildTables();
   buildFrequencyCharts();
   let resizeTimer = null;

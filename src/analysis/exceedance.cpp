@@ -30,6 +30,16 @@ LevelCrossings count_series(const ExceedanceRequest& q, std::span<const double> 
   return count_level_crossings(dn, dt_s, levels_for(q, dn), q.counting);
 }
 
+// The von Karman spectrum of Rice's curve, if the turbulence is one (a note otherwise).
+std::optional<TurbulenceSpec> von_karman_only(const TurbulenceSpec& t,
+                                              std::vector<std::string>& notes) {
+  if (t.form == TurbulenceForm::von_karman) return t;
+  notes.push_back(
+      "Rice's curve is null: A-bar and N0 (turbulence-loads) are those of the von Karman "
+      "spectrum, and the records are Dryden turbulence");
+  return std::nullopt;
+}
+
 // The von Karman turbulence every record is a realization of, if there is one.
 std::optional<TurbulenceSpec> known_turbulence(const BatchFilesRequest& b,
                                                std::vector<std::string>& notes) {
@@ -46,13 +56,7 @@ std::optional<TurbulenceSpec> known_turbulence(const BatchFilesRequest& b,
                                 b.synthetic_wind.text));
     return std::nullopt;
   }
-  if (t->turbulence.form != TurbulenceForm::von_karman) {
-    notes.push_back(
-        "Rice's curve is null: A-bar and N0 (turbulence-loads) are those of the von Karman "
-        "spectrum, and the records are Dryden turbulence");
-    return std::nullopt;
-  }
-  return t->turbulence;
+  return von_karman_only(t->turbulence, notes);
 }
 
 // Rice's sigma, N0 and curve, and the CS-25.341(b) design value, into the model rows.
@@ -122,6 +126,49 @@ void count_flight(const ExceedanceRequest& q, ExceedanceResult& r) {
 }
 
 }  // namespace
+
+ExceedanceResult study_exceedance(const Aircraft& aircraft, const StudyResult& study,
+                                  const std::optional<TurbulenceSpec>& turbulence,
+                                  const ExceedanceRequest& request) {
+  ExceedanceRequest q = request;
+  q.batch.condition = study.point.condition_name;
+  q.batch.dt_s = study.dt_s;
+  q.batch.models.clear();
+  for (const ModelCoefficients& c : study.coefficients) q.batch.models.push_back(c.spec);
+  GUSTLOAD_ASSERT(study.series.size() % std::max<std::size_t>(q.batch.models.size(), 1) == 0,
+                  "study series are spec-major");
+  if (q.levels_g.empty()) {
+    check_quantity(Quantity::load_level, q.step_g, "level step: ");
+    if (q.step_g == 0) throw InputError("level step: 0 g: it must be positive");
+    double peak = 0;
+    for (const StudySeries& s : study.series) {
+      for (double x : s.dn_g) peak = std::max(peak, std::fabs(x));
+    }
+    q.levels_g = level_grid(q.step_g, std::isfinite(peak) ? peak : 0.0);
+  }
+  ExceedanceResult r;
+  r.point = study.point;
+  r.dt_s = study.dt_s;
+  r.records = 1;
+  r.threads = 1;
+  for (const StudySeries& s : study.series) {
+    ExceedanceRow row;
+    row.spec = s.spec;
+    row.station_ft = s.station_ft;
+    row.station_name = s.station_name;
+    row.counts = count_series(q, s.dn_g, study.dt_s);
+    r.rows.push_back(std::move(row));
+  }
+  if (turbulence) {
+    r.turbulence = von_karman_only(*turbulence, r.notes);
+  } else {
+    r.notes.push_back(fmt::format("Rice's curve is null: the wind '{}' is not turbulence",
+                                  study.wind_description));
+  }
+  if (!q.batch.models.empty())
+    add_rice(aircraft, q, r, study.series.size() / q.batch.models.size());
+  return r;
+}
 
 std::vector<double> rice_up_per_hour(const std::vector<double>& levels_g, double sigma_g,
                                      double n0_hz) {

@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <iterator>
 
 #include "gustload/base/errors.hpp"
 #include "gustload/base/quantity.hpp"
@@ -105,6 +107,20 @@ std::string psd_series_kind_name(PsdSeriesKind kind) {
       return "measured";
   }
   return "?";
+}
+
+std::vector<std::size_t> log_spaced_indices(const std::vector<double>& f, double per_decade) {
+  std::vector<std::size_t> rows;
+  if (f.empty()) return rows;
+  GUSTLOAD_ASSERT(f.front() > 0 && per_decade > 0, "log_spaced_indices: f > 0");
+  const double step = std::pow(10.0, 1 / per_decade);
+  for (double target = f.front(); target <= f.back() * (1 + 1e-12); target *= step) {
+    const auto it = std::lower_bound(f.begin(), f.end(), target * (1 - 1e-12));
+    const auto j = static_cast<std::size_t>(std::distance(f.begin(), it));
+    if (j < f.size() && (rows.empty() || rows.back() != j)) rows.push_back(j);
+  }
+  if (rows.back() != f.size() - 1) rows.push_back(f.size() - 1);
+  return rows;
 }
 
 PsdResult study_psd(const StudyResult& study, const std::optional<TurbulenceSpec>& turbulence,

@@ -590,6 +590,88 @@ json scan_data(const ReportStudy& rs, json& tables) {
               {"units", f.units}};
 }
 
+// The spectra section: per model and station (the study's series order) the exceedance rates on
+// the levels shared by every row and the PSD at about kSpectraPointsPerDecade frequencies of the
+// Welch grid (the `psd` text table's decimation: the page stays small), with a summary table.
+constexpr double kSpectraPointsPerDecade = 8;
+
+json spectra_data(const ReportStudy& rs, json& tables) {
+  if (!rs.spectra) return nullptr;
+  const ExceedanceResult& e = rs.spectra->exceedance;
+  const PsdResult& p = rs.spectra->psd;
+  const std::size_t S = rs.stations_ft.size();
+  GUSTLOAD_ASSERT(e.rows.size() == rs.study.series.size() && p.series.size() == e.rows.size() + 1,
+                  "spectra rows follow the study's series");
+  const auto optional_number = [](const std::optional<double>& v) {
+    return v ? json(*v) : json(nullptr);
+  };
+  const auto array_or_null = [](const std::vector<double>& v) {
+    return v.empty() ? json(nullptr) : json(v);
+  };
+  json exceedance = json::array();
+  Rows summary;
+  for (std::size_t k = 0; k < e.rows.size(); ++k) {
+    const ExceedanceRow& row = e.rows[k];
+    const LevelCrossings& c = row.counts;
+    GUSTLOAD_ASSERT(c.levels_g == e.rows.front().counts.levels_g, "one level grid");
+    exceedance.push_back({{"model", k / S},
+                          {"station", k % S},
+                          {"up_per_hour", c.per_hour(c.up)},
+                          {"down_per_hour", c.per_hour(c.down)},
+                          {"sigma_g", optional_number(row.sigma_g)},
+                          {"n0_hz", optional_number(row.n0_hz)},
+                          {"rice_up_per_hour", array_or_null(row.rice_up_per_hour)}});
+    const PsdSeries& ps = p.series[k + 1];
+    summary.push_back({paper_model_legend(*row.spec, LegendText::unicode),
+                       station_legend(row.station_name, row.station_ft), num(c.rms_g(), 4),
+                       row.sigma_g ? num(*row.sigma_g, 4) : "-",
+                       row.n0_hz ? num(*row.n0_hz, 4) : "-", num(ps.variance, 4),
+                       num(ps.band_variance, 4)});
+  }
+  const PsdSeries& wind = p.series.front();
+  const std::vector<std::size_t> shown =
+      log_spaced_indices(wind.welch.frequency_hz, kSpectraPointsPerDecade);
+  const auto pick = [&shown](const std::vector<double>& v) {
+    json out = json::array();
+    if (v.empty()) return json(nullptr);
+    for (std::size_t j : shown) out.push_back(v[j]);
+    return out;
+  };
+  json psd = json::array();
+  for (std::size_t k = 0; k < e.rows.size(); ++k) {
+    const PsdSeries& ps = p.series[k + 1];
+    GUSTLOAD_ASSERT(ps.welch.frequency_hz == wind.welch.frequency_hz, "one frequency grid");
+    psd.push_back({{"model", k / S},
+                   {"station", k % S},
+                   {"psd", pick(ps.welch.psd)},
+                   {"sampled", pick(ps.sampled)}});
+  }
+  const double duration_h = e.rows.empty() ? 0.0 : e.rows.front().counts.duration_s() / 3600;
+  std::string notes;
+  for (const std::string& n : e.notes) notes += " " + n + ".";
+  tables.push_back(
+      table("spectra", "Load spectra: rms, Rice's parameters and the PSD's variance",
+            {"Model", "Station", "rms Δn [g]", "Rice σ [g]", "Rice N0 [Hz]", "variance [g²]",
+             "PSD in band [g²]"},
+            {false, false, true, true, true, true, true}, summary,
+            fmt::format("One record of {} h; rms about 0, variance about the mean; Rice: σ = A-bar "
+                        "σ_w, N0 of the sampled sequence (docs/spectra.md).{}",
+                        num(duration_h, 4), notes)));
+  return json{{"levels_g", e.rows.empty() ? json::array() : json(e.rows.front().counts.levels_g)},
+              {"duration_s", duration_h * 3600},
+              {"turbulence", e.turbulence ? json(e.turbulence->label()) : json(nullptr)},
+              {"exceedance", exceedance},
+              {"psd",
+               {{"frequency_hz", pick(wind.welch.frequency_hz)},
+                {"frequencies", wind.welch.frequency_hz.size()},
+                {"window", welch_window_name(wind.welch.window)},
+                {"segment", wind.welch.segment},
+                {"segments", wind.welch.segments},
+                {"overlap_samples", wind.welch.overlap_samples},
+                {"degrees_of_freedom", wind.welch.degrees_of_freedom},
+                {"series", psd}}}};
+}
+
 json report_data(const ReportStudy& rs, std::string_view command) {
   const std::vector<ModelSpec> specs = study_specs(rs);
   json data;
@@ -607,6 +689,7 @@ json report_data(const ReportStudy& rs, std::string_view command) {
   add_cabin_table(tables, rs, specs);
   add_certification_tables(tables, rs);
   data["scan"] = scan_data(rs, tables);
+  data["spectra"] = spectra_data(rs, tables);
   data["tables"] = tables;
   return data;
 }
@@ -690,7 +773,8 @@ void write_report(const std::string& path, const ReportStudy& study, std::string
 }
 
 std::size_t report_chart_count(const ReportStudy& study) {
-  return 1 + 2 * study.stations_ft.size() + (study.cabin.empty() ? 0 : 1);
+  // The spectra section adds an exceedance and a PSD chart per station.
+  return 1 + (study.spectra ? 4 : 2) * study.stations_ft.size() + (study.cabin.empty() ? 0 : 1);
 }
 
 std::string shortest_decimal(double value) {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "gustload/base/errors.hpp"
 #include "gustload/output/figure.hpp"
@@ -124,6 +125,33 @@ ReportStudy::Scan report_scan(const ReportStudy& rs, TurbulenceField field,
   figure.height_px = 560;
   scan.figure_svg = draw_hazard_map_figure(scan.field, scan.map, FigureFormat::svg, figure);
   return scan;
+}
+
+ReportStudy::Spectra report_spectra(const ReportStudy& rs,
+                                    const std::optional<TurbulenceSpec>& turbulence) {
+  GUSTLOAD_ASSERT(rs.aircraft && rs.condition, "report_spectra: a computed ReportStudy");
+  double peak = 0;
+  for (const StudySeries& s : rs.study.series) {
+    for (double x : s.dn_g) {
+      if (std::isfinite(x)) peak = std::max(peak, std::fabs(x));
+    }
+  }
+  // The largest step of 1, 2 or 5 times a power of ten that gives the levels wanted.
+  double step = 0.001;
+  const double wanted = peak / kReportSpectraLevels;
+  if (wanted > step) {
+    const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+    for (double m : {5.0, 2.0, 1.0}) {
+      if (m * decade <= wanted) {
+        step = m * decade;
+        break;
+      }
+    }
+  }
+  ExceedanceRequest request;
+  request.step_g = step;
+  return {study_exceedance(*rs.aircraft, rs.study, turbulence, request),
+          study_psd(rs.study, turbulence, PsdOptions{})};
 }
 
 }  // namespace gustload

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "gustload/analysis/batch_files.hpp"
+#include "gustload/engine/study.hpp"
 #include "gustload/io/flight_data.hpp"
 #include "gustload/model/aircraft.hpp"
 #include "gustload/model/coefficients.hpp"
@@ -84,6 +85,15 @@ struct ExceedanceResult {
 /// record and no flight record, and for channels without a flight record or the converse.
 ExceedanceResult exceedance(const Aircraft& aircraft, const ExceedanceRequest& request,
                             const BatchProgress& progress = {});
+
+/// The counts of a study's loads, each series one record (as exceedance counts a record), with
+/// Rice's curve where `turbulence` is the von Karman spectrum the study's wind realizes (what the
+/// report's spectra section shows). Of `request` only the levels (empty: level_grid(step_g, the
+/// largest |dn| of every series), one grid shared by every row), step_g, counting and fg are
+/// used; the condition, models, stations and h are the study's. InputError as exceedance.
+ExceedanceResult study_exceedance(const Aircraft& aircraft, const StudyResult& study,
+                                  const std::optional<TurbulenceSpec>& turbulence,
+                                  const ExceedanceRequest& request);
 
 /// Rice's up-crossing rate per flight hour at each level: 3600 n0 exp(-y^2 / (2 sigma^2)).
 std::vector<double> rice_up_per_hour(const std::vector<double>& levels_g, double sigma_g,

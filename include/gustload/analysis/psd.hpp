@@ -56,6 +56,10 @@ WelchOptions welch_options(const PsdOptions& options, std::size_t n, double dt_s
 /// welch_psd of x at h with these options (InputError as welch_options and welch_psd).
 PsdEstimate psd(std::span<const double> x, double dt_s, const PsdOptions& options);
 
+/// Indices into ascending frequencies f (all > 0) of about per_decade log-spaced ones, each at
+/// most once, the first and the last included: the rows a table or a chart shows of a PSD.
+std::vector<std::size_t> log_spaced_indices(const std::vector<double>& f_hz, double per_decade);
+
 enum class PsdSeriesKind { wind, load, measured };
 /// "wind", "load", "measured".
 std::string psd_series_kind_name(PsdSeriesKind kind);

@@ -12,6 +12,11 @@
 //   * the exact load envelope along the cabin (cabin_envelope.hpp): max, min and rms of dn [g]
 //     over time against station d [ft], one colour per model, the aircraft's named stations
 //     marked, with a table of each model's worst stations;
+//   * with the spectra section (study.spectra): per station the up-crossings per flight hour of
+//     each model's dn (log count axis; Rice's curve dashed where the wind is von Karman) against
+//     the level y [g], on the levels shared by every row, and the Welch PSD of dn [g^2/Hz]
+//     against f [Hz], log-log (the sampled model spectrum dashed where the wind is turbulence),
+//     at about 8 of its frequencies a decade, with a table of rms, Rice's sigma and N0;
 //   * tables: Table 4 (sigma of dn_model - dn_flight [g] per station and window) and every error
 //     metric (validation.hpp) with flight data; Table 1 values, the air density, mass, I_yy and
 //     k_y; Table 3 derivatives; the dimensional derivatives (Eqs. 1-2); Table 2 coefficients
@@ -45,7 +50,8 @@ void write_report(const std::string& path, const ReportStudy& study, std::string
                   const std::vector<std::string>& inputs = {});
 
 /// The charts the page draws: the wind, per station a load chart and a |H(jw)| chart, and the
-/// cabin envelope when the study has one.
+/// cabin envelope when the study has one, and with the spectra section per station an exceedance
+/// and a PSD chart.
 std::size_t report_chart_count(const ReportStudy& study);
 
 /// How a legend writes exponents and Greek letters: Unicode ("s\u207b\u00b9") for HTML, gnuplot

@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "gustload/analysis/cabin_envelope.hpp"
+#include "gustload/analysis/exceedance.hpp"
 #include "gustload/analysis/hazard_map.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/analysis/validation.hpp"
 #include "gustload/engine/study.hpp"
 
@@ -52,7 +54,24 @@ struct ReportStudy {
     std::string figure_svg;
   };
   std::optional<Scan> scan;
+  /// The load spectra of the study's loads (docs/spectra.md): the up- and down-crossing counts
+  /// per flight hour of every model and station (study_exceedance, with Rice's curve where the
+  /// wind is von Karman turbulence) and their Welch PSDs (study_psd with its default settings, the
+  /// model spectra where the wind is turbulence): the report's spectra section. None unless asked.
+  struct Spectra {
+    ExceedanceResult exceedance;
+    PsdResult psd;
+  };
+  std::optional<Spectra> spectra;
 };
+
+/// The spectra section of `study`, whose wind is a realization of `turbulence` (none: a wind of
+/// no known spectrum, so no Rice curve and no model PSD). The levels: a grid of the 1-2-5 step
+/// giving at least kReportSpectraLevels levels up to the largest |dn| (0.001 g at least).
+/// InputError as study_exceedance and study_psd (a record too short for a Welch segment).
+ReportStudy::Spectra report_spectra(const ReportStudy& study,
+                                    const std::optional<TurbulenceSpec>& turbulence);
+inline constexpr double kReportSpectraLevels = 40;
 
 /// The scan section of `study` for `field` (classes from `thresholds`, if any): hazard_map at the
 /// study's condition, models and stations (CS-25.341(b)'s default scale and cut-off), and its
