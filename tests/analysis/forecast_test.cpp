@@ -73,7 +73,7 @@ bool has_note(const Forecast& f, std::string_view text) {
                      [&](const std::string& n) { return n.find(text) != std::string::npos; });
 }
 
-double direct_rms(const std::vector<double>& x, std::size_t last, std::size_t n) {
+double forecast_direct_rms(const std::vector<double>& x, std::size_t last, std::size_t n) {
   long double s = 0;
   for (std::size_t i = last + 1 - n; i <= last; ++i) s += static_cast<long double>(x[i]) * x[i];
   return static_cast<double>(std::sqrt(s / n));
@@ -123,7 +123,7 @@ void check_perfect_radar(double offset_s) {
         double rms = std::numeric_limits<double>::quiet_NaN();
         for (std::size_t k = k_n; k < k_n + 501; ++k) {
           if (k + 1 < window) continue;
-          const double r = direct_rms(ref[st], k, window);
+          const double r = forecast_direct_rms(ref[st], k, window);
           if (!(r <= rms)) rms = r;
         }
         EXPECT_NEAR(row.rms_max_g, rms, 1e-9);
@@ -348,7 +348,7 @@ TEST(Predictor, AReachShorterThanTheWindowTakesPastLoadsIntoTheRms) {
   const std::vector<double> flown(w.begin(), w.begin() + 120);
   const auto ref = simulate(discretize(p.point(), p.specs()[0], kDt), flown, kStationsFt);
   double rms = 0;
-  for (std::size_t k = 99; k < 120; ++k) rms = std::max(rms, direct_rms(ref[0], k, 100));
+  for (std::size_t k = 99; k < 120; ++k) rms = std::max(rms, forecast_direct_rms(ref[0], k, 100));
   EXPECT_NEAR(f1.rows[0].rms_max_g, rms, 1e-12);
   // A scan reaching less than the next sample is refused.
   EXPECT_THROW(p.update(1.21, std::vector<double>{0.0, 1.0}, std::vector<double>{1.0, 2.0}),
@@ -371,7 +371,7 @@ TEST(Predictor, ThresholdsRaiseAlertsWithTheirLeadTime) {
                std::vector<double>(w.begin(), w.begin() + 500), std::vector<double>{0.0});
   std::size_t first = 0;
   for (std::size_t k = 49; k < 500; ++k) {
-    if (direct_rms(ref[0], k, 50) >= 0.05) {
+    if (forecast_direct_rms(ref[0], k, 50) >= 0.05) {
       first = k;
       break;
     }
