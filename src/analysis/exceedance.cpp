@@ -30,6 +30,11 @@ LevelCrossings count_series(const ExceedanceRequest& q, std::span<const double> 
   return count_level_crossings(dn, dt_s, levels_for(q, dn), q.counting);
 }
 
+void check_level_step(double step_g) {
+  check_quantity(Quantity::load_level, step_g, "level step: ");
+  if (step_g == 0) throw InputError("level step: 0 g: it must be positive");
+}
+
 // The von Karman spectrum of Rice's curve, if the turbulence is one (a note otherwise).
 std::optional<TurbulenceSpec> von_karman_only(const TurbulenceSpec& t,
                                               std::vector<std::string>& notes) {
@@ -138,8 +143,7 @@ ExceedanceResult study_exceedance(const Aircraft& aircraft, const StudyResult& s
   GUSTLOAD_ASSERT(study.series.size() % std::max<std::size_t>(q.batch.models.size(), 1) == 0,
                   "study series are spec-major");
   if (q.levels_g.empty()) {
-    check_quantity(Quantity::load_level, q.step_g, "level step: ");
-    if (q.step_g == 0) throw InputError("level step: 0 g: it must be positive");
+    check_level_step(q.step_g);
     double peak = 0;
     for (const StudySeries& s : study.series) {
       for (double x : s.dn_g) peak = std::max(peak, std::fabs(x));
@@ -228,8 +232,7 @@ ExceedanceResult exceedance(const Aircraft& aircraft, const ExceedanceRequest& q
                                       : "a flight record needs at least one channel");
   }
   if (q.levels_g.empty()) {
-    check_quantity(Quantity::load_level, q.step_g, "level step: ");
-    if (q.step_g == 0) throw InputError("level step: 0 g: it must be positive");
+    check_level_step(q.step_g);
   } else {
     (void)empty_level_crossings(q.levels_g, b.dt_s, q.counting);  // checks levels and options
   }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <complex>
@@ -648,7 +649,10 @@ json spectra_data(const ReportStudy& rs, json& tables) {
   }
   const double duration_h = e.rows.empty() ? 0.0 : e.rows.front().counts.duration_s() / 3600;
   std::string notes;
-  for (const std::string& n : e.notes) notes += " " + n + ".";
+  for (std::string n : e.notes) {  // sentences of the table's note
+    n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+    notes += " " + n + ".";
+  }
   tables.push_back(
       table("spectra", "Load spectra: rms, Rice's parameters and the PSD's variance",
             {"Model", "Station", "rms Δn [g]", "Rice σ [g]", "Rice N0 [Hz]", "variance [g²]",

@@ -111,7 +111,9 @@ TEST(CliDefaults, PsdOptionsAndTheBatchSummaryPercentilesAreTheLibrarys) {
   EXPECT_EQ(help_default("psd", "--segment-s"), std::nullopt);  // automatic
   std::string percentiles;
   for (double p : kDefaultSummaryPercentiles) {
-    percentiles += (percentiles.empty() ? "" : ",") + std::to_string(static_cast<int>(p));
+    // Two appends: g++ 12's -Wrestrict misfires on "literal" + std::string&& here.
+    if (!percentiles.empty()) percentiles += ',';
+    percentiles += std::to_string(static_cast<int>(p));
   }
   EXPECT_EQ(help_default("batch", "--percentiles"), percentiles + " ...");  // CLI11's list mark
 }

@@ -65,6 +65,33 @@ TEST(CliReport, WritesOnlyThePageToStdoutWithOutDashAndJsonFormat) {
   EXPECT_TRUE(r.out == run_cli("report " + kFig12Args + " --out -").out) << tail;
 }
 
+TEST(CliReport, SpectraAddTheLoadSpectraSection) {
+  // --spectra adds an exceedance and a PSD chart per station (the library's numbers:
+  // report_test.cpp compares them with exceedance() and psd()); without it the section is null (the
+  // test above).
+  const std::string path = temp_path("spectra.html");
+  const std::string args =
+      "report --condition R240-09 --model 1 --model 4 --lag 20 --station fwd --station cg "
+      "--wind vonkarman:6,2500 --duration 60 --spectra --out " +
+      path;
+  auto r = run_cli(args + " --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["plots"], 10);  // wind + (load, |H|, exceedance, PSD) x 2 + cabin
+  const json data = embedded_report_data(read_file(path));
+  EXPECT_NE(data["command"].get<std::string>().find(" --spectra"), std::string::npos);
+  ASSERT_TRUE(data["spectra"].is_object());
+  EXPECT_EQ(data["spectra"]["exceedance"].size(), 4u);
+  EXPECT_FALSE(data["spectra"]["exceedance"][0]["rice_up_per_hour"].is_null());
+  // A record too short for a Welch segment of 8 samples is refused under the option's name.
+  r = run_cli(
+      "report --condition R240-09 --model 1 --wind vonkarman:6,2500 --duration 0.1 --spectra "
+      "--out " +
+      temp_path("short.html"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--spectra"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(temp_path("short.html")));
+}
+
 TEST(CliReport, BadInputsSayWhatIsWrong) {
   auto r = run_cli("report " + kFig12Args + " --channel cg=nz --out " + temp_path("x.html"));
   EXPECT_EQ(r.exit_code, 1);

@@ -147,6 +147,17 @@ const cases = [
     scanTables: 2,
     screenshot: true,
   },
+  {
+    name: 'load-spectra',  // --spectra: per station an exceedance (log count axis) and a PSD chart
+    args: ['--condition', 'R240-09', '--model', '1', '--model', '4', '--lag', '20',
+           '--station', 'fwd', '--station', 'cg', '--wind', 'vonkarman:6,2500', '--duration', '60',
+           '--seed', '7', '--spectra'],
+    models: 2,
+    stations: 2,
+    samples: 3001,         // 60 s / 0.02 s + 1
+    spectra: true,         // von Karman: Rice's curve and the model PSD per model
+    screenshot: true,
+  },
 ];
 
 const browser = await chromium.launch({
@@ -174,16 +185,20 @@ try {
     const tag = `[${c.name}] `;
 
     check(status.errors.length === 0, tag + 'script errors: ' + status.errors.join('; '));
-    const expectedPlots = 1 + 2 * c.stations + 1;  // and the cabin envelope (B757: aft to fwd)
+    // Wind, per station load and |H| (with --spectra also exceedance and PSD), and the cabin
+    // envelope (B757: aft to fwd).
+    const expectedPlots = 1 + (c.spectra ? 4 : 2) * c.stations + 1;
     check(status.plots.length === expectedPlots,
           tag + `${status.plots.length} charts rendered, expected ${expectedPlots}`);
     for (const p of status.plots) {
       const expectedTraces = p.kind === 'wind' ? 1
           : p.kind === 'load' ? c.models + (c.flightPerStation || 0)
-          : p.kind === 'cabin' ? 3 * c.models : 2 * c.models;  // cabin: max, min, rms
+          : p.kind === 'cabin' ? 3 * c.models   // max, min, rms
+          : p.kind === 'exceedance' ? 3 * c.models  // up, down, Rice
+          : 2 * c.models;  // |H|: continuous and discrete; PSD: Welch and model
       check(p.traces === expectedTraces,
             tag + `${p.id}: ${p.traces} traces, expected ${expectedTraces}`);
-      if (p.kind !== 'frequency' && p.kind !== 'cabin') {
+      if (p.kind === 'wind' || p.kind === 'load') {
         check(p.points === c.samples, tag + `${p.id}: ${p.points} points, expected ${c.samples}`);
       }
       check(p.width > 300 && p.height > 200, tag + `${p.id}: size ${p.width}x${p.height}`);
@@ -210,7 +225,8 @@ try {
     // Table 1 values, Table 3, dimensional derivatives, Table 2 coefficients, short period, poles
     // and zeros, peaks, difference equations, the CS-25.341 turbulence and tuned-gust tables; with
     // flight data also Table 4 and the error metrics. And the cabin's worst stations.
-    const expectedTables = 11 + (c.flightPerStation ? 2 : 0) + (c.scanTables || 0);
+    const expectedTables = 11 + (c.flightPerStation ? 2 : 0) + (c.scanTables || 0) +
+        (c.spectra ? 1 : 0);
     check(status.tables === expectedTables,
           tag + `${status.tables} tables rendered, expected ${expectedTables}`);
     // The scan section is shown, with its map decoded (an SVG image of its own size), only with
@@ -226,6 +242,22 @@ try {
     } else {
       check(scan.hidden, tag + 'the scan section shows without --scan');
     }
+    // The spectra section is shown only with --spectra, its charts on log count (and, for the
+    // PSD, log frequency) axes.
+    const spectra = await page.evaluate(() => {
+      const charts = window.gustloadReport.plots.filter((p) => p.kind === 'exceedance' ||
+                                                              p.kind === 'psd');
+      return { hidden: document.getElementById('spectra').hidden, charts: charts.length,
+               logY: charts.every((p) => window.gustloadReport.yDistr(p.id) === 3),
+               logPsdX: charts.filter((p) => p.kind === 'psd')
+                   .every((p) => window.gustloadReport.xDistr(p.id) === 3) };
+    });
+    if (c.spectra) {
+      check(!spectra.hidden && spectra.charts === 2 * c.stations && spectra.logY && spectra.logPsdX,
+            tag + `spectra: ${JSON.stringify(spectra)}`);
+    } else {
+      check(spectra.hidden && spectra.charts === 0, tag + 'the spectra section shows without --spectra');
+    }
     if (c.zoomedTo) {
       const range = await page.evaluate(() => window.gustloadReport.xRange('plot-load-0'));
       check(Math.abs(range[0] - c.zoomedTo[0]) < 1e-9 && Math.abs(range[1] - c.zoomedTo[1]) < 1e-9,
@@ -238,6 +270,9 @@ try {
       await page.locator('#plot-load-0').screenshot({ path: path.join(workDir, c.name + '-load-chart.png') });
       console.log(`screenshots: ${path.join(workDir, c.name + '-page.png')}, ` +
                   path.join(workDir, c.name + '-load-chart.png'));
+      if (c.spectra) {
+        await page.locator('#spectra').screenshot({ path: path.join(workDir, c.name + '-spectra.png') });
+      }
     }
     // Wheel zoom on the first load chart narrows its time range; the wind chart follows (linked
     // time axes); a double-click zooms back out to the whole record.

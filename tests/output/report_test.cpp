@@ -17,10 +17,13 @@
 #include <optional>
 #include <regex>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "cli_support.hpp"
+#include "gustload/analysis/exceedance.hpp"
 #include "gustload/analysis/gust_loads.hpp"
+#include "gustload/analysis/psd.hpp"
 #include "gustload/engine/study.hpp"
 #include "gustload/model/aircraft.hpp"
 #include "gustload/model/coefficients.hpp"
@@ -423,3 +426,143 @@ TEST(Report, LegendsAreThePapers) {
 }
 
 }  // namespace
+
+// The spectra section (report --spectra): a minute of von Karman turbulence at R240-09, models 1
+// and 4 (L = 20 1/s) at fwd and cg.
+struct SpectraStudy {
+  gustload::StudyRequest request;
+  ReportStudy rs;
+  std::optional<gustload::TurbulenceSpec> turbulence;
+};
+
+const SpectraStudy& spectra_study() {
+  static const SpectraStudy s = [] {
+    SpectraStudy out;
+    gustload::StudyRequest& q = out.request;
+    q.condition = "R240-09";
+    q.models = {ModelSpec::make(1), ModelSpec::make(4, 20)};
+    q.stations = {"fwd", "cg"};
+    q.wind = gustload::WindSpec::parse("vonkarman:6,2500");
+    q.duration_s = 60;
+    q.seed = 7;
+    out.turbulence = std::get<gustload::TurbulenceWind>(q.wind.kind).turbulence;
+    out.rs = gustload::compute_report_study(gustload::boeing_757_200(), q, std::nullopt, true);
+    out.rs.spectra = gustload::report_spectra(out.rs, out.turbulence);
+    return out;
+  }();
+  return s;
+}
+
+TEST(Report, SpectraSectionIsAbsentWithoutTheOption) {
+  EXPECT_FALSE(fig12_report_study().spectra);
+  EXPECT_TRUE(embedded_report_data(fig12_html())["spectra"].is_null());
+  EXPECT_EQ(gustload::report_chart_count(fig12_report_study()), 4u);  // no spectra charts
+}
+
+TEST(Report, SpectraExceedanceIsTheExceedanceCommandsCountOfTheSameRecord) {
+  // `gustload exceedance --wind SPEC` counts one synthetic record of the spec, seed and duration
+  // (the first record's seed is the request's: batch_files.hpp), which is the report study's
+  // wind; on the section's levels its rates and Rice's curve are the section's, exactly.
+  const SpectraStudy& s = spectra_study();
+  EXPECT_EQ(gustload::report_chart_count(s.rs), 10u);  // wind, (load, |H|, exceedance, PSD) x 2,
+                                                       // cabin
+  const json data = embedded_report_data(gustload::report_html(s.rs, "x"));
+  const json& sp = data["spectra"];
+  ASSERT_TRUE(sp.is_object());
+  const std::vector<double> levels = numbers(sp["levels_g"]);
+  // The level step: the largest 1-2-5 step giving at least 40 levels to the largest |dn|.
+  double peak = 0;
+  for (const auto& series : s.rs.study.series) {
+    for (double x : series.dn_g) peak = std::max(peak, std::fabs(x));
+  }
+  ASSERT_GE(levels.size(), 41u);
+  const double step = levels[1];
+  EXPECT_LE(step, peak / gustload::kReportSpectraLevels);
+  EXPECT_GT(step * 2.5, peak / gustload::kReportSpectraLevels);  // the next 1-2-5 step is too big
+  EXPECT_EQ(levels.back(), step * static_cast<double>(levels.size() - 1));
+
+  gustload::ExceedanceRequest q;
+  q.batch.condition = s.request.condition;
+  q.batch.models = s.request.models;
+  q.batch.stations = s.request.stations;
+  q.batch.dt_s = s.request.dt_s;
+  q.batch.synthetic = 1;
+  q.batch.synthetic_wind = s.request.wind;
+  q.batch.duration_s = s.request.duration_s;
+  q.batch.seed = s.request.seed;
+  q.batch.threads = 1;
+  q.levels_g = levels;
+  const gustload::ExceedanceResult r = gustload::exceedance(gustload::boeing_757_200(), q);
+  ASSERT_EQ(r.rows.size(), 4u);
+  ASSERT_EQ(sp["exceedance"].size(), 4u);
+  EXPECT_EQ(sp["duration_s"].get<double>(), r.rows[0].counts.duration_s());
+  EXPECT_EQ(sp["turbulence"], r.turbulence->label());
+  for (std::size_t k = 0; k < 4; ++k) {
+    const json& row = sp["exceedance"][k];
+    const gustload::LevelCrossings& c = r.rows[k].counts;
+    EXPECT_EQ(row["model"].get<std::size_t>(), k / 2);
+    EXPECT_EQ(row["station"].get<std::size_t>(), k % 2);
+    EXPECT_EQ(numbers(row["up_per_hour"]), c.per_hour(c.up)) << "row " << k;
+    EXPECT_EQ(numbers(row["down_per_hour"]), c.per_hour(c.down)) << "row " << k;
+    EXPECT_GT(c.up[0], 10u) << "a minute of turbulence crosses 0 often";
+    ASSERT_TRUE(r.rows[k].sigma_g);
+    EXPECT_EQ(row["sigma_g"].get<double>(), *r.rows[k].sigma_g);
+    EXPECT_EQ(row["n0_hz"].get<double>(), *r.rows[k].n0_hz);
+    EXPECT_EQ(numbers(row["rice_up_per_hour"]), r.rows[k].rice_up_per_hour);
+  }
+}
+
+TEST(Report, SpectraPsdIsThePsdCommandsEstimateDecimated) {
+  // Each load's Welch PSD (psd.hpp's psd with the default settings, as `gustload psd` runs it) and
+  // its sampled model spectrum (study_psd) at the frequencies log_spaced_indices keeps, 8 a
+  // decade as the psd text table shows them.
+  const SpectraStudy& s = spectra_study();
+  const json data = embedded_report_data(gustload::report_html(s.rs, "x"));
+  const json& psd = data["spectra"]["psd"];
+  const gustload::PsdResult full =
+      gustload::study_psd(s.rs.study, s.turbulence, gustload::PsdOptions{});
+  const std::vector<double>& f = full.series[0].welch.frequency_hz;
+  const std::vector<std::size_t> kept = gustload::log_spaced_indices(f, 8);
+  const std::vector<double> shown = numbers(psd["frequency_hz"]);
+  ASSERT_EQ(shown.size(), kept.size());
+  EXPECT_EQ(psd["frequencies"].get<std::size_t>(), f.size());
+  // About 8 a decade over the band (and the last frequency), far fewer than the estimate has.
+  const double decades = std::log10(f.back() / f.front());
+  EXPECT_LE(static_cast<double>(shown.size()), 8 * decades + 2);
+  EXPECT_LT(shown.size(), f.size());
+  ASSERT_EQ(psd["series"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const gustload::PsdEstimate own =
+        gustload::psd(s.rs.study.series[k].dn_g, s.rs.study.dt_s, gustload::PsdOptions{});
+    const std::vector<double> p = numbers(psd["series"][k]["psd"]);
+    const std::vector<double> model = numbers(psd["series"][k]["sampled"]);
+    ASSERT_EQ(p.size(), kept.size());
+    ASSERT_EQ(model.size(), kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      EXPECT_EQ(shown[i], f[kept[i]]);
+      EXPECT_EQ(p[i], own.psd[kept[i]]) << "series " << k << ", f = " << shown[i];
+      EXPECT_EQ(model[i], full.series[k + 1].sampled[kept[i]]);
+    }
+  }
+}
+
+TEST(Report, SpectraOfAWindOfNoSpectrumHaveNoRiceCurveNorModel) {
+  // Fig. 12's step: the counts are there, Rice's curve and the model PSD are null.
+  gustload::StudyRequest q;
+  q.condition = "R191-06";
+  q.models = fig12_models();
+  q.wind = gustload::WindSpec::parse("step:9.84@0.06");
+  q.duration_s = 5;
+  ReportStudy rs =
+      gustload::compute_report_study(gustload::boeing_757_200(), q, std::nullopt, true);
+  rs.spectra = gustload::report_spectra(rs, std::nullopt);
+  EXPECT_EQ(gustload::report_chart_count(rs), 6u);  // wind, load, |H|, exceedance, PSD at cg
+  const json sp = embedded_report_data(gustload::report_html(rs, "x"))["spectra"];
+  ASSERT_EQ(sp["exceedance"].size(), 5u);
+  EXPECT_TRUE(sp["turbulence"].is_null());
+  for (const json& row : sp["exceedance"]) {
+    EXPECT_TRUE(row["rice_up_per_hour"].is_null());
+    EXPECT_TRUE(row["sigma_g"].is_null());
+  }
+  for (const json& row : sp["psd"]["series"]) EXPECT_TRUE(row["sampled"].is_null());
+}
