@@ -290,7 +290,7 @@ Command register_exceedance_command(CLI::App& app, Context& ctx) {
                   "wind files (CSV, NetCDF, .npy arrays [records, samples] at --dt) or "
                   "directories of them, as batch takes them");
   add_condition_option(*cmd, o->condition);
-  add_model_options(*cmd, o->models, false);
+  add_model_options(*cmd, o->models, {.required = false});
   add_station_option(*cmd, o->stations,
                      "station: cg, fwd, aft, a TOML name, or d in ft, positive forward "
                      "(repeatable; default: every station of the aircraft)");
