@@ -364,5 +364,22 @@ TEST(CliNewcomer, CabinGridsHoldTheCgAndEveryNamedStationWithItsName) {
   }
 }
 
+TEST(CliNewcomer, TurbulenceLoadsPlotsFrequencyInHzUnlessAskedForRadPerS) {
+  // Before: the only axis was w in rad/s. gnuplot is a dependency (scripts/install-deps.sh).
+  testing::TempDir dir;
+  const std::string hz = dir.path("hz.svg"), rad = dir.path("rad.svg");
+  const CliResult a = run_cli("turbulence-loads --model 1 --plot " + quoted(hz));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const CliResult b = run_cli("turbulence-loads --model 1 --rad-per-s --plot " + quoted(rad));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string per_hz = testing::read_file(hz), per_rad = testing::read_file(rad);
+  EXPECT_TRUE(has(per_hz, "Frequency f, Hz")) << per_hz.substr(0, 2000);
+  EXPECT_TRUE(has(per_hz, "per Hz"));
+  EXPECT_FALSE(has(per_hz, "rad/s"));
+  EXPECT_TRUE(has(per_rad, "Circular frequency w, rad/s")) << per_rad.substr(0, 2000);
+  EXPECT_TRUE(has(per_rad, "per rad/s"));
+  EXPECT_EQ(a.out, b.out);  // the table (A-bar, N0 in Hz) does not depend on the plot's axis
+}
+
 }  // namespace
 }  // namespace gustload
