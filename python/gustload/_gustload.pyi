@@ -971,8 +971,8 @@ class StreamingHazard:
 
 class Predictor:
     def __init__(self, aircraft: Aircraft, *, condition: str = ...,
-                 models: Sequence[ModelSpec], stations: _StationsArg = ..., dt_s: float = ...,
-                 window_s: float = ..., thresholds: Optional[str] = ...,
+                 models: Sequence[ModelSpec], stations: Optional[_StationsArg] = ...,
+                 dt_s: float = ..., window_s: float = ..., thresholds: Optional[str] = ...,
                  noise_ftps: float = ..., cabin: bool = ..., from_ft: Optional[float] = ...,
                  to_ft: Optional[float] = ..., step_ft: float = ...,
                  keep_series: bool = ...) -> None: ...

@@ -73,22 +73,24 @@ void bind_forecast(py::module_& m) {
              q.noise_ftps = noise_ftps;
              q.keep_series = keep_series;
              if (cabin) {
+               // As the CLI refuses --station with --cabin: a station list would be ignored.
+               if (!stations.is_none())
+                 throw InputError("Predictor: stations and cabin=True exclude each other");
                q.stations.clear();
                q.cabin = aircraft_cabin_grid(aircraft, from_ft, to_ft, step_ft);
                if (!q.cabin) throw InputError("Predictor: the aircraft has no cabin span");
              } else {
                if (from_ft || to_ft)
                  throw InputError("Predictor: from_ft and to_ft need cabin=True");
-               q.stations = station_names_arg(stations);
+               if (!stations.is_none()) q.stations = station_names_arg(stations);
              }
              return Predictor(aircraft, q);
            }),
-           "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a,
-           "stations"_a = ForecastRequest{}.stations, "dt_s"_a = ForecastRequest{}.dt_s,
-           "window_s"_a = ForecastRequest{}.window_s, "thresholds"_a = py::none(),
-           "noise_ftps"_a = ForecastRequest{}.noise_ftps, "cabin"_a = false,
-           "from_ft"_a = py::none(), "to_ft"_a = py::none(), "step_ft"_a = CabinGrid{}.step_ft,
-           "keep_series"_a = ForecastRequest{}.keep_series)
+           "aircraft"_a, py::kw_only(), "condition"_a = "", "models"_a, "stations"_a = py::none(),
+           "dt_s"_a = ForecastRequest{}.dt_s, "window_s"_a = ForecastRequest{}.window_s,
+           "thresholds"_a = py::none(), "noise_ftps"_a = ForecastRequest{}.noise_ftps,
+           "cabin"_a = false, "from_ft"_a = py::none(), "to_ft"_a = py::none(),
+           "step_ft"_a = CabinGrid{}.step_ft, "keep_series"_a = ForecastRequest{}.keep_series)
       .def(
           "update",
           [](Predictor& p, double t_s, const py::handle& range_ft, const py::handle& wg_ftps) {

@@ -92,6 +92,15 @@ class PredictorOnItsOwn(unittest.TestCase):
             p.update(0.5, [0, 100, 200], [1, 2, 3])
         self.assertEqual(p.scans, 1)
 
+    def test_stations_with_cabin_are_refused_not_ignored(self):
+        # As the CLI refuses --station with --cabin; a station list was silently dropped before.
+        a = gustload.boeing_757_200()
+        with self.assertRaisesRegex(gustload.InputError, "stations and cabin=True"):
+            gustload.Predictor(a, models=[gustload.ModelSpec(1)], stations=["fwd"], cabin=True)
+        self.assertEqual(gustload.Predictor(a, models=[gustload.ModelSpec(1)]).stations_ft, [0.0])
+        cabin = gustload.Predictor(a, models=[gustload.ModelSpec(1)], cabin=True).stations_ft
+        self.assertEqual((cabin[0], cabin[-1]), (-52.89, 65.21))  # the aft and fwd stations
+
 
 if __name__ == "__main__":
     unittest.main()
